@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/backends.hpp"
+#include "kernels/csr_sort.hpp"
 
 namespace fluidize {
 
@@ -44,44 +45,9 @@ CellGrid make_cell_grid(const Box& box, double min_width, int num_particles) {
 
 namespace neighbor_detail {
 
-// Sorts a short run of ints in place; cell contents and list rows hold tens of entries.
-KOKKOS_INLINE_FUNCTION void insertion_sort(int* a, int n) {
-  for (int k = 1; k < n; ++k) {
-    const int v = a[k];
-    int m = k - 1;
-    while (m >= 0 && a[m] > v) {
-      a[m + 1] = a[m];
-      --m;
-    }
-    a[m + 1] = v;
-  }
-}
-
-// counts(k) for k < n in, exclusive prefix sums out, counts(n) = total; returns the total.
-template <class ExecSpace, class View>
-int exclusive_scan_in_place(const View& counts) {
-  const int n = static_cast<int>(counts.extent(0));
-  int total = 0;
-  Kokkos::parallel_scan(
-      "fluidize::neighbor_scan", Kokkos::RangePolicy<ExecSpace>(0, n),
-      KOKKOS_LAMBDA(const int k, int& partial, const bool final) {
-        const int c = counts(k);
-        if (final) counts(k) = partial;
-        partial += c;
-      },
-      total);
-  return total;
-}
-
-// Sorts every CSR row [row_offsets(r), row_offsets(r+1)) of `entries`.
-template <class ExecSpace, class OffsetView, class EntryView>
-void sort_rows(const OffsetView& row_offsets, const EntryView& entries) {
-  const int rows = static_cast<int>(row_offsets.extent(0)) - 1;
-  Kokkos::parallel_for(
-      "fluidize::neighbor_sort_rows", Kokkos::RangePolicy<ExecSpace>(0, rows), KOKKOS_LAMBDA(const int r) {
-        insertion_sort(entries.data() + row_offsets(r), row_offsets(r + 1) - row_offsets(r));
-      });
-}
+using csr::exclusive_scan_in_place;
+using csr::insertion_sort;
+using csr::sort_rows;
 
 // Largest radius; a negative or non-finite radius turns the result into +infinity.
 template <class ExecSpace, class RadiusView>
@@ -99,35 +65,6 @@ double max_radius(const RadiusView& radius) {
       },
       Kokkos::Max<double>(result));
   return result;
-}
-
-// Counting sort of particles into cells: count, scan, fill with atomic cursors, then each
-// cell sorted by particle index so the order does not depend on the atomics.
-template <class ExecSpace, class PositionView, class IntView>
-void bin_particles(const PositionView& position, const CellGrid& grid, IntView& cell_offsets,
-                   IntView& cell_particles) {
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
-  const int n = static_cast<int>(position.extent(0));
-  const int cells = grid.num_cells();
-  cell_offsets = IntView("fluidize::cell_offsets", cells + 1);
-  cell_particles = IntView("fluidize::cell_particles", n);
-  IntView cursor("fluidize::cell_cursor", cells);
-  IntView cell_of(Kokkos::ViewAllocateWithoutInitializing("fluidize::cell_of"), n);
-  const IntView offsets = cell_offsets;
-  const IntView members = cell_particles;
-  Kokkos::parallel_for(
-      "fluidize::neighbor_count_cells", Policy(0, n), KOKKOS_LAMBDA(const int i) {
-        const int c = grid.cell_of(load3(position, i));
-        cell_of(i) = c;
-        Kokkos::atomic_add(&offsets(c), 1);
-      });
-  exclusive_scan_in_place<ExecSpace>(offsets);
-  Kokkos::parallel_for(
-      "fluidize::neighbor_fill_cells", Policy(0, n), KOKKOS_LAMBDA(const int i) {
-        const int c = cell_of(i);
-        members(offsets(c) + Kokkos::atomic_fetch_add(&cursor(c), 1)) = i;
-      });
-  sort_rows<ExecSpace>(offsets, members);
 }
 
 // The partners j > i of particle i found through the cell grid; writes them to `out` (up to
@@ -272,7 +209,10 @@ void NeighborList<ExecSpace>::build(PositionView position, RadiusView radius, co
   }
 
   grid_ = make_cell_grid(box, cutoff, n);
-  neighbor_detail::bin_particles<ExecSpace>(position, grid_, cell_offsets_, cell_particles_);
+  const CellGrid grid = grid_;
+  csr::bin_by_key<ExecSpace>(
+      n, grid.num_cells(), KOKKOS_LAMBDA(const int i) { return grid.cell_of(load3(position, i)); }, cell_offsets_,
+      cell_particles_);
 
   const neighbor_detail::PartnerSearch<PositionView, RadiusView, IntView> search{
       position, radius, cell_offsets_, cell_particles_, grid_, box, skin};
