@@ -1,0 +1,399 @@
+#include "fluid/gas_solver.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/backends.hpp"
+#include "fluid/gas_stencils.hpp"
+#include "kernels/deterministic_sum.hpp"
+
+namespace fluidize {
+
+using gas_detail::cross_component;
+using gas_detail::face_porosity;
+using gas_detail::FaceTriple;
+using gas_detail::shifted_face_value;
+
+namespace gas_detail {
+// A reproducible dot product (the same bits on any thread count).
+template <class ExecSpace, class V>
+double dot(const char* label, int n, const V& u, const V& v) {
+  return deterministic_sum<ExecSpace>(label, n, KOKKOS_LAMBDA(const int i) { return u(i) * v(i); });
+}
+}  // namespace gas_detail
+
+template <class ExecSpace>
+GasSolver<ExecSpace>::GasSolver(const GasParameters& params) : params_(params) {
+  const GasGrid& g = params_.grid;
+  if (!(g.nx >= 2 && g.nz >= 2 && g.ny >= 1) || (!g.periodic_y && g.ny < 2))
+    throw std::invalid_argument("GasSolver: need nx >= 2, nz >= 2 and ny >= 1 (>= 2 without periodic y)");
+  if (!(params_.dt > 0) || !(params_.density > 0) || !(params_.viscosity > 0))
+    throw std::invalid_argument("GasSolver: dt, density and viscosity must be positive");
+  const int n = g.num_cells();
+  eps_ = CellView("gas.porosity", n);
+  eps_prev_ = CellView("gas.porosity_previous", n);
+  p_ = CellView("gas.pressure", n);
+  rhs_ = CellView("gas.rhs", n);
+  diag_ = CellView("gas.diag", n);
+  r_ = CellView("gas.cg_r", n);
+  z_ = CellView("gas.cg_z", n);
+  dir_ = CellView("gas.cg_p", n);
+  q_ = CellView("gas.cg_q", n);
+  for (int d = 0; d < 3; ++d) {
+    const int nf = g.num_faces(d);
+    u_[d] = Kokkos::View<double*, memory_space>("gas.velocity", nf);
+    u_hat_[d] = Kokkos::View<double*, memory_space>("gas.velocity_predicted", nf);
+    a_[d] = Kokkos::View<double*, memory_space>("gas.projection_coefficient", nf);
+    k_[d] = Kokkos::View<double*, memory_space>("gas.poisson_coefficient", nf);
+    grad_p_[d] = Kokkos::View<double*, memory_space>("gas.face_pressure_gradient", nf);
+    solid_face_[d] = Kokkos::View<double*, memory_space>("gas.face_solid_fraction", nf);
+    drag_face_[d] = Kokkos::View<double*, memory_space>("gas.face_drag_coefficient", nf);
+    source_face_[d] = Kokkos::View<double*, memory_space>("gas.face_drag_source", nf);
+  }
+}
+
+template <class ExecSpace>
+void GasSolver<ExecSpace>::initialize(CellView porosity) {
+  Kokkos::deep_copy(eps_, porosity);
+  Kokkos::deep_copy(eps_prev_, porosity);
+  Kokkos::deep_copy(p_, 0.0);
+  for (int d = 0; d < 3; ++d) Kokkos::deep_copy(u_[d], 0.0);
+  const GasGrid g = params_.grid;
+  const double U = params_.superficial_velocity;
+  const auto w = u_[2];
+  const auto eps = eps_;
+  Kokkos::parallel_for(
+      "gas::initial_plug_flow", Kokkos::RangePolicy<ExecSpace>(0, g.num_faces(2)), KOKKOS_LAMBDA(const int f) {
+        int c[3];
+        g.face_coords(2, f, c[0], c[1], c[2]);
+        const double e = face_porosity(g, eps, 2, c);
+        w(f) = e > 0 ? U / e : 0.0;
+      });
+  time_ = 0;
+  steps_ = 0;
+  have_previous_ = false;
+}
+
+// B, S and s on the interior faces: each cell's value shared among its coupling faces along d,
+// the adjoint of the particles reading a cell's velocity as the mean over those faces.
+template <class ExecSpace>
+void GasSolver<ExecSpace>::face_coefficients(CellView drag_coefficient, CellVecView drag_source) {
+  const GasGrid g = params_.grid;
+  const auto eps = eps_;
+  for (int d = 0; d < 3; ++d) {
+    const auto solid = solid_face_[d];
+    const auto drag = drag_face_[d];
+    const auto source = source_face_[d];
+    Kokkos::parallel_for(
+        "gas::face_coupling_coefficients", Kokkos::RangePolicy<ExecSpace>(0, g.num_faces(d)),
+        KOKKOS_LAMBDA(const int f) {
+          int c[3];
+          g.face_coords(d, f, c[0], c[1], c[2]);
+          double s = 0, b = 0, src = 0;
+          if (g.face_kind(d, c[d]) == FaceKind::interior) {
+            int below[3] = {c[0], c[1], c[2]};
+            below[d] = g.cell_below_face(d, c[d]);
+            const int cells[2] = {g.cell(below[0], below[1], below[2]), g.cell(c[0], c[1], c[2])};
+            const int positions[2] = {below[d], c[d]};
+            const int count = cells[0] == cells[1] ? 1 : 2;
+            for (int t = 0; t < count; ++t) {
+              int faces[2];
+              const double share = 1.0 / g.coupling_faces(d, positions[t], faces);
+              s += share * (1 - eps(cells[t]));
+              b += share * drag_coefficient(cells[t]);
+              src += share * drag_source(cells[t], d);
+            }
+          }
+          solid(f) = s;
+          drag(f) = b;
+          source(f) = src;
+        });
+  }
+}
+
+template <class ExecSpace>
+void GasSolver<ExecSpace>::predict_velocity() {
+  const GasGrid g = params_.grid;
+  const double rho = params_.density, mu = params_.viscosity, dt = params_.dt, U = params_.superficial_velocity;
+  const double gravity[3] = {params_.gravity.x, params_.gravity.y, params_.gravity.z};
+  const FaceTriple<Kokkos::View<double*, memory_space>> vel{u_[0], u_[1], u_[2]};
+  const auto eps = eps_;
+  for (int d = 0; d < 3; ++d) {
+    const auto ud = u_[d];
+    const auto uh = u_hat_[d];
+    const auto a = a_[d];
+    const auto kf = k_[d];
+    const auto solid = solid_face_[d];
+    const auto drag = drag_face_[d];
+    const auto source = source_face_[d];
+    const double g_d = gravity[d];
+    const double hd = g.spacing(d);
+    Kokkos::parallel_for(
+        "gas::predict_velocity", Kokkos::RangePolicy<ExecSpace>(0, g.num_faces(d)), KOKKOS_LAMBDA(const int f) {
+          int c[3];
+          g.face_coords(d, f, c[0], c[1], c[2]);
+          const FaceKind kind = g.face_kind(d, c[d]);
+          if (kind != FaceKind::interior) {
+            // Boundary faces: fixed values (the open top is set from its neighbour afterwards).
+            uh(f) = kind == FaceKind::inflow ? U / eps(g.cell(c[0], c[1], c[2])) : 0.0;
+            a(f) = 0;
+            kf(f) = 0;
+            return;
+          }
+          const double phi = ud(f);
+          const double eps_f = face_porosity(g, eps, d, c);
+          double advection = 0, laplacian = 0;
+          for (int e = 0; e < 3; ++e) {
+            const double he = g.spacing(e);
+            const double lower = shifted_face_value(g, ud, d, c, e, -1);
+            const double upper = shifted_face_value(g, ud, d, c, e, +1);
+            const double carrier = e == d ? phi : cross_component(g, vel[e], d, c, e);
+            advection += carrier * (carrier > 0 ? phi - lower : upper - phi) / he;
+            laplacian += (upper - 2 * phi + lower) / (he * he);
+          }
+          const double inertia = rho * eps_f / dt;
+          const double denominator = inertia + drag(f);
+          uh(f) = (inertia * phi - rho * eps_f * advection + mu * eps_f * laplacian + source(f) + rho * eps_f * g_d) /
+                  denominator;
+          a(f) = (1 - solid(f)) / denominator;
+          kf(f) = eps_f * a(f) / (hd * hd);
+        });
+  }
+  // The open top: zero-gradient prediction, and the pure-gas projection coefficient over the half
+  // cell between the top cell's centre and the fixed-pressure plane.
+  const auto wh = u_hat_[2];
+  const auto a = a_[2];
+  const auto kf = k_[2];
+  const double hz = g.h.z;
+  const int nz = g.nz;
+  Kokkos::parallel_for(
+      "gas::predict_outflow", Kokkos::RangePolicy<ExecSpace>(0, g.nx * g.ny), KOKKOS_LAMBDA(const int t) {
+        const int i = t % g.nx, j = t / g.nx;
+        const int top = g.face(2, i, j, nz);
+        a(top) = dt / rho;
+        wh(top) = wh(g.face(2, i, j, nz - 1));
+        kf(top) = 2 * eps(g.cell(i, j, nz - 1)) * a(top) / (hz * hz);
+      });
+}
+
+template <class ExecSpace>
+void GasSolver<ExecSpace>::assemble_pressure_rhs() {
+  const GasGrid g = params_.grid;
+  const double dt = params_.dt;
+  const FaceTriple<Kokkos::View<double*, memory_space>> uh{u_hat_[0], u_hat_[1], u_hat_[2]};
+  const FaceTriple<Kokkos::View<double*, memory_space>> kf{k_[0], k_[1], k_[2]};
+  const auto eps = eps_, eps_prev = eps_prev_, rhs = rhs_, diag = diag_;
+  Kokkos::parallel_for(
+      "gas::pressure_rhs", Kokkos::RangePolicy<ExecSpace>(0, g.num_cells()), KOKKOS_LAMBDA(const int cell) {
+        int c[3];
+        g.cell_coords(cell, c[0], c[1], c[2]);
+        double divergence = 0, diagonal = 0;
+        for (int d = 0; d < 3; ++d) {
+          int lo[3] = {c[0], c[1], c[2]}, hi[3] = {c[0], c[1], c[2]};
+          hi[d] = g.face_above_cell(d, c[d]);
+          const int f_lo = g.face(d, lo[0], lo[1], lo[2]), f_hi = g.face(d, hi[0], hi[1], hi[2]);
+          if (f_lo == f_hi) continue;  // a single periodic cell: no flux across it
+          divergence += (face_porosity(g, eps, d, hi) * uh[d](f_hi) - face_porosity(g, eps, d, lo) * uh[d](f_lo)) /
+                        g.spacing(d);
+          diagonal += kf[d](f_lo) + kf[d](f_hi);
+        }
+        rhs(cell) = -(eps(cell) - eps_prev(cell)) / dt - divergence;
+        diag(cell) = diagonal > 0 ? diagonal : 1.0;
+      });
+}
+
+// y = A x with A x = sum over faces of k_f (x_c - x_neighbour); the open top's neighbour is the
+// fixed pressure 0.
+template <class ExecSpace>
+void GasSolver<ExecSpace>::apply_pressure_operator(CellView x, CellView y) const {
+  const GasGrid g = params_.grid;
+  const FaceTriple<Kokkos::View<double*, memory_space>> kf{k_[0], k_[1], k_[2]};
+  Kokkos::parallel_for(
+      "gas::pressure_operator", Kokkos::RangePolicy<ExecSpace>(0, g.num_cells()), KOKKOS_LAMBDA(const int cell) {
+        int c[3];
+        g.cell_coords(cell, c[0], c[1], c[2]);
+        const double xc = x(cell);
+        double sum = 0;
+        for (int d = 0; d < 3; ++d) {
+          int lo[3] = {c[0], c[1], c[2]}, hi[3] = {c[0], c[1], c[2]};
+          hi[d] = g.face_above_cell(d, c[d]);
+          const int f_lo = g.face(d, lo[0], lo[1], lo[2]), f_hi = g.face(d, hi[0], hi[1], hi[2]);
+          if (f_lo == f_hi) continue;
+          const int m_lo = g.neighbor_index(d, c[d], -1), m_hi = g.neighbor_index(d, c[d], +1);
+          if (m_lo >= 0) {
+            lo[d] = m_lo;
+            sum += kf[d](f_lo) * (xc - x(g.cell(lo[0], lo[1], lo[2])));
+          }
+          if (m_hi >= 0) {
+            int nb[3] = {c[0], c[1], c[2]};
+            nb[d] = m_hi;
+            sum += kf[d](f_hi) * (xc - x(g.cell(nb[0], nb[1], nb[2])));
+          } else {
+            sum += kf[d](f_hi) * xc;  // zero unless this is the open top
+          }
+        }
+        y(cell) = sum;
+      });
+}
+
+template <class ExecSpace>
+int GasSolver<ExecSpace>::solve_pressure(double& relative_residual) {
+  const int n = params_.grid.num_cells();
+  const auto x = p_, b = rhs_, r = r_, z = z_, dir = dir_, q = q_, diag = diag_;
+  auto dot = [n](const char* label, CellView u, CellView v) { return gas_detail::dot<ExecSpace>(label, n, u, v); };
+  using Policy = Kokkos::RangePolicy<ExecSpace>;
+  apply_pressure_operator(x, q);
+  Kokkos::parallel_for(
+      "gas::cg_init", Policy(0, n), KOKKOS_LAMBDA(const int i) {
+        r(i) = b(i) - q(i);
+        z(i) = r(i) / diag(i);
+        dir(i) = z(i);
+      });
+  // The residual is judged against the flux terms themselves, not against b alone, which is
+  // tiny in a steady flow.
+  const double b_norm = std::sqrt(dot("gas::cg_bb", b, b));
+  const double scale = b_norm + std::sqrt(dot("gas::cg_qq", q, q));
+  const double target = params_.cg_tolerance * (scale > 0 ? scale : 1.0);
+  double rz = dot("gas::cg_rz", r, z);
+  double r_norm = std::sqrt(dot("gas::cg_rr", r, r));
+  int it = 0;
+  while (r_norm > target && it < params_.cg_max_iterations) {
+    apply_pressure_operator(dir, q);
+    const double alpha = rz / dot("gas::cg_pq", dir, q);
+    Kokkos::parallel_for(
+        "gas::cg_update", Policy(0, n), KOKKOS_LAMBDA(const int i) {
+          x(i) += alpha * dir(i);
+          r(i) -= alpha * q(i);
+          z(i) = r(i) / diag(i);
+        });
+    r_norm = std::sqrt(dot("gas::cg_rr", r, r));
+    const double rz_new = dot("gas::cg_rz", r, z);
+    const double beta = rz_new / rz;
+    rz = rz_new;
+    Kokkos::parallel_for(
+        "gas::cg_direction", Policy(0, n), KOKKOS_LAMBDA(const int i) { dir(i) = z(i) + beta * dir(i); });
+    ++it;
+  }
+  relative_residual = scale > 0 ? r_norm / scale : r_norm;
+  return it;
+}
+
+template <class ExecSpace>
+void GasSolver<ExecSpace>::correct_velocity() {
+  const GasGrid g = params_.grid;
+  const auto p = p_;
+  for (int d = 0; d < 3; ++d) {
+    const auto u = u_[d], uh = u_hat_[d], a = a_[d], grad = grad_p_[d];
+    const double hd = g.spacing(d);
+    Kokkos::parallel_for(
+        "gas::correct_velocity", Kokkos::RangePolicy<ExecSpace>(0, g.num_faces(d)), KOKKOS_LAMBDA(const int f) {
+          int c[3];
+          g.face_coords(d, f, c[0], c[1], c[2]);
+          const FaceKind kind = g.face_kind(d, c[d]);
+          int below[3] = {c[0], c[1], c[2]};
+          below[d] = g.cell_below_face(d, c[d]);
+          double gradient = 0;
+          if (kind == FaceKind::interior)
+            gradient = (p(g.cell(c[0], c[1], c[2])) - p(g.cell(below[0], below[1], below[2]))) / hd;
+          else if (kind == FaceKind::outflow)
+            gradient = (0.0 - p(g.cell(below[0], below[1], below[2]))) / (0.5 * hd);
+          u(f) = uh(f) - a(f) * gradient;
+          grad(f) = kind == FaceKind::interior ? gradient : 0.0;
+        });
+  }
+}
+
+template <class ExecSpace>
+GasStepReport GasSolver<ExecSpace>::measure() const {
+  GasStepReport report;
+  const GasGrid g = params_.grid;
+  const double dt = params_.dt;
+  const FaceTriple<Kokkos::View<double*, memory_space>> vel{u_[0], u_[1], u_[2]};
+  const auto eps = eps_, eps_prev = eps_prev_;
+  double residual = 0;
+  Kokkos::parallel_reduce(
+      "gas::continuity_residual", Kokkos::RangePolicy<ExecSpace>(0, g.num_cells()),
+      KOKKOS_LAMBDA(const int cell, double& m) {
+        int c[3];
+        g.cell_coords(cell, c[0], c[1], c[2]);
+        double divergence = 0;
+        for (int d = 0; d < 3; ++d) {
+          int hi[3] = {c[0], c[1], c[2]};
+          hi[d] = g.face_above_cell(d, c[d]);
+          const int f_lo = g.face(d, c[0], c[1], c[2]), f_hi = g.face(d, hi[0], hi[1], hi[2]);
+          if (f_lo == f_hi) continue;
+          divergence += (face_porosity(g, eps, d, hi) * vel[d](f_hi) - face_porosity(g, eps, d, c) * vel[d](f_lo)) /
+                        g.spacing(d);
+        }
+        const double value = kx::abs((eps(cell) - eps_prev(cell)) / dt + divergence);
+        if (!(value <= m)) m = value;  // a NaN wins, so it is seen
+      },
+      Kokkos::Max<double>(residual));
+  report.continuity_residual = residual;
+  double cfl = 0;
+  for (int d = 0; d < 3; ++d) {
+    const auto u = u_[d];
+    const double factor = dt / g.spacing(d);
+    double m_d = 0;
+    Kokkos::parallel_reduce(
+        "gas::cfl", Kokkos::RangePolicy<ExecSpace>(0, g.num_faces(d)),
+        KOKKOS_LAMBDA(const int f, double& m) {
+          const double value = kx::abs(u(f)) * factor;
+          if (!(value <= m)) m = value;
+        },
+        Kokkos::Max<double>(m_d));
+    cfl = std::fmax(cfl, m_d);
+  }
+  report.max_cfl = cfl;
+  return report;
+}
+
+template <class ExecSpace>
+GasStepReport GasSolver<ExecSpace>::step(CellView porosity, CellView drag_coefficient, CellVecView drag_source) {
+  if (have_previous_) Kokkos::deep_copy(eps_prev_, eps_);
+  Kokkos::deep_copy(eps_, porosity);
+  if (!have_previous_) Kokkos::deep_copy(eps_prev_, eps_);
+  face_coefficients(drag_coefficient, drag_source);
+  predict_velocity();
+  assemble_pressure_rhs();
+  double relative = 0;
+  const int iterations = solve_pressure(relative);
+  correct_velocity();
+  GasStepReport report = measure();
+  report.cg_iterations = iterations;
+  report.cg_relative_residual = relative;
+  report.cg_converged = relative <= params_.cg_tolerance;
+  time_ += params_.dt;
+  ++steps_;
+  have_previous_ = true;
+  return report;
+}
+
+template <class ExecSpace>
+double GasSolver<ExecSpace>::layer_mean_pressure(int k) const {
+  const GasGrid g = params_.grid;
+  const int n = g.nx * g.ny;
+  const auto p = p_;
+  return deterministic_sum<ExecSpace>("gas::layer_pressure", n,
+                                      KOKKOS_LAMBDA(const int t) { return p(g.cell(t % g.nx, t / g.nx, k)); }) /
+         n;
+}
+
+template <class ExecSpace>
+double GasSolver<ExecSpace>::layer_superficial_velocity(int m) const {
+  const GasGrid g = params_.grid;
+  const int n = g.nx * g.ny;
+  const auto w = u_[2];
+  const auto eps = eps_;
+  return deterministic_sum<ExecSpace>("gas::layer_superficial_velocity", n, KOKKOS_LAMBDA(const int t) {
+           const int c[3] = {t % g.nx, t / g.nx, m};
+           return face_porosity(g, eps, 2, c) * w(g.face(2, c[0], c[1], c[2]));
+         }) /
+         n;
+}
+
+#define FLUIDIZE_INSTANTIATE(Space) template class GasSolver<Space>;
+FLUIDIZE_FOR_EACH_BACKEND(FLUIDIZE_INSTANTIATE)
+#undef FLUIDIZE_INSTANTIATE
+
+}  // namespace fluidize

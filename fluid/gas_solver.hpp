@@ -1,0 +1,109 @@
+#pragma once
+// The locally averaged gas equations (MODEL.md 5, seed eq. 3-4) on the staggered grid, in the same
+// execution space as the particles:
+//   d(eps)/dt + div(eps u) = 0
+//   rho eps (du/dt + u . grad u) = -(1 - s) grad p - (B u - S) + mu eps lap u + rho eps g
+// where u is the interstitial velocity, B [kg/(m^3 s)] and S [N/m^3] are the particles' drag
+// coefficient and source per unit volume and s their solid fraction, all moved to the faces by
+// the adjoint of the interpolation the particles read the gas with (fluid/particle_gas_coupling.hpp),
+// so the force the gas feels is exactly minus the sum of the particle-fluid forces. The momentum
+// equation is the non-conservative form, equal to the conservative one where continuity holds.
+//
+// One step (fractional step / pressure projection): explicit advection (first-order upwind) and
+// viscosity, implicit drag, then a pressure Poisson equation
+//   -div(eps a grad p) = -(eps^{n+1} - eps^n)/dt - div(eps u_hat),   a = (1 - s)/(rho eps/dt + B),
+// solved by Jacobi-preconditioned CG with reproducible dot products, so that the averaged
+// continuity equation, d(eps)/dt included, holds to the solver tolerance.
+//
+// Boundaries: superficial velocity U at the distributor (z = lo: eps u_z = U, no slip across it),
+// fixed pressure p = 0 at the open top (zero-gradient velocity), no-slip side walls, periodic in y.
+#include <Kokkos_Core.hpp>
+#include <string>
+
+#include "fluid/gas_grid.hpp"
+
+namespace fluidize {
+
+struct GasParameters {
+  GasGrid grid;
+  double density = 1.205;      // rho_f [kg/m^3]
+  double viscosity = 1.8e-5;   // mu_f [Pa s]
+  double superficial_velocity = 0;  // U at the distributor [m/s]
+  Vec3 gravity{0, 0, -9.81};
+  double dt = 0;               // gas time step [s]
+  double cg_tolerance = 1e-10;  // relative residual of the pressure solve
+  int cg_max_iterations = 10000;
+};
+
+struct GasStepReport {
+  int cg_iterations = 0;
+  double cg_relative_residual = 0;
+  bool cg_converged = true;
+  double continuity_residual = 0;  // max |d(eps)/dt + div(eps u)| over cells [1/s]
+  double max_cfl = 0;              // max |u| dt / h over faces
+};
+
+template <class ExecSpace>
+class GasSolver {
+ public:
+  using memory_space = typename ExecSpace::memory_space;
+  using CellView = Kokkos::View<double*, memory_space>;
+  using CellVecView = Kokkos::View<double* [3], memory_space>;
+
+  explicit GasSolver(const GasParameters& params);
+
+  // Interstitial plug flow U / eps everywhere, p = 0: a start that the first step projects.
+  void initialize(CellView porosity);
+
+  // One gas step with the porosity at the new time and the particles' coupling fields (per cell,
+  // per unit volume): drag_coefficient B, drag_source S = sum beta v / dV. The first step after
+  // initialize() takes d(eps)/dt = 0.
+  GasStepReport step(CellView porosity, CellView drag_coefficient, CellVecView drag_source);
+
+  const GasParameters& parameters() const { return params_; }
+  const GasGrid& grid() const { return params_.grid; }
+  CellView porosity() const { return eps_; }
+  CellView pressure() const { return p_; }
+  Kokkos::View<double*, memory_space> face_velocity(int d) const { return u_[d]; }
+  // The pressure gradient on faces normal to d (interior faces; 0 elsewhere), for the particles.
+  Kokkos::View<double*, memory_space> face_pressure_gradient(int d) const { return grad_p_[d]; }
+  // The solid fraction s the gas used on faces normal to d (the adjoint of the particle reading).
+  Kokkos::View<double*, memory_space> face_solid_fraction(int d) const { return solid_face_[d]; }
+  Kokkos::View<double*, memory_space> face_drag_coefficient(int d) const { return drag_face_[d]; }
+  Kokkos::View<double*, memory_space> face_drag_source(int d) const { return source_face_[d]; }
+
+  // Mean of the pressure over the cells of layer k [Pa] (all x, y), reproducibly summed.
+  double layer_mean_pressure(int k) const;
+  // Superficial velocity eps u_z averaged over the faces of z-face layer m [m/s].
+  double layer_superficial_velocity(int m) const;
+  double time() const { return time_; }
+  long long steps() const { return steps_; }
+  // For a restart: the state a checkpoint holds.
+  void set_state(double time, long long steps, bool have_previous_porosity) {
+    time_ = time;
+    steps_ = steps;
+    have_previous_ = have_previous_porosity;
+  }
+  CellView previous_porosity() const { return eps_prev_; }
+
+  // Phases of step(), public only because nvcc allows no device lambda in a private member.
+  void face_coefficients(CellView drag_coefficient, CellVecView drag_source);
+  void predict_velocity();
+  void assemble_pressure_rhs();
+  void correct_velocity();
+  GasStepReport measure() const;
+  int solve_pressure(double& relative_residual);
+  void apply_pressure_operator(CellView x, CellView y) const;
+
+ private:
+  GasParameters params_;
+  CellView eps_, eps_prev_, p_;
+  Kokkos::View<double*, memory_space> u_[3], u_hat_[3], a_[3], k_[3], grad_p_[3];
+  Kokkos::View<double*, memory_space> solid_face_[3], drag_face_[3], source_face_[3];
+  CellView rhs_, diag_, r_, z_, dir_, q_;
+  double time_ = 0;
+  long long steps_ = 0;
+  bool have_previous_ = false;
+};
+
+}  // namespace fluidize
