@@ -17,6 +17,7 @@ fluidize_add_test(test_dem_cohesion SOURCES test_dem_cohesion.cpp LIBS fluidize_
 fluidize_add_test(test_packing_setup SOURCES test_packing_setup.cpp LIBS fluidize_dem)
 fluidize_add_test(test_drag_laws SOURCES test_drag_laws.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_gas_column SOURCES test_gas_column.cpp LIBS fluidize_fluid)
+fluidize_add_test(test_gas_coupling SOURCES test_gas_coupling.cpp LIBS fluidize_fluid)
 
 add_executable(compare_checkpoints tools/compare_checkpoints.cpp)
 target_link_libraries(compare_checkpoints PRIVATE fluidize_io)

@@ -1,0 +1,220 @@
+// Particles and gas together against theory and conservation laws: the porosity holds exactly
+// the particles' volume (also straddling faces and the periodic seam); the force the gas receives
+// is exactly minus the particle-fluid forces; a frozen packed bed gives the pressure gradient its
+// drag law predicts and that Ergun's equation predicts within the law's known spread.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "fluid/drag_laws.hpp"
+#include "fluid/particle_gas_coupling.hpp"
+#include "tests/dem_test_setup.hpp"
+
+namespace {
+
+using fluidize::DragLaw;
+using fluidize::GasParameters;
+using fluidize::Quat;
+using fluidize::Shape;
+using fluidize::Vec3;
+using fluidize::testing::make_particles;
+using fluidize::testing::PlacedParticle;
+using Gas = fluidize::GasSolver<TestExecSpace>;
+using Coupling = fluidize::ParticleGasCoupling<TestExecSpace>;
+
+constexpr double pi = 3.14159265358979323846;
+
+GasParameters column(int nx, int ny, int nz, double cell, double thickness) {
+  GasParameters p;
+  p.grid.lo = {0, 0, 0};
+  p.grid.nx = nx;
+  p.grid.ny = ny;
+  p.grid.nz = nz;
+  p.grid.h = {cell, thickness / ny, cell};
+  p.grid.periodic_y = true;
+  return p;
+}
+
+Quat random_orientation(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  Quat q{n(rng), n(rng), n(rng), n(rng)};
+  return fluidize::normalized(q);
+}
+
+std::vector<Shape> mixed_shapes(double d) {
+  return {fluidize::make_spheroid(d, 1.0, 1349.5), fluidize::make_spheroid(d, 0.25, 1349.5),
+          fluidize::make_spheroid(d, 3.5, 1349.5)};
+}
+
+// Random particles anywhere in the box, many straddling faces, some across the periodic seam.
+std::vector<PlacedParticle> random_particles(int n, Vec3 extent, std::mt19937_64& rng, double speed) {
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<PlacedParticle> placed(n);
+  for (int i = 0; i < n; ++i) {
+    placed[i].shape = i % 3;
+    placed[i].position = {extent.x * (0.05 + 0.9 * u(rng)), extent.y * u(rng), extent.z * (0.05 + 0.9 * u(rng))};
+    if (i % 7 == 0) placed[i].position.y = extent.y * (i % 2 ? 1e-9 : 1 - 1e-9);  // on the seam
+    placed[i].orientation = random_orientation(rng);
+    placed[i].velocity = {speed * (u(rng) - 0.5), speed * (u(rng) - 0.5), speed * (u(rng) - 0.5)};
+  }
+  return placed;
+}
+
+double solid_volume_in_cells(const Coupling& c, const fluidize::GasGrid& g) {
+  auto eps = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.porosity());
+  double sum = 0;
+  for (int k = 0; k < g.num_cells(); ++k) sum += (1 - eps(k)) * g.cell_volume();
+  return sum;
+}
+
+TEST(GasCoupling, PorosityHoldsExactlyTheParticlesVolume) {
+  std::mt19937_64 rng(7);
+  const double d = 1e-3;
+  const auto shapes = mixed_shapes(d);
+  for (int ny : {1, 2, 3}) {
+    GasParameters p = column(6, ny, 10, 3.5 * d, 9 * d);
+    const Vec3 extent{6 * 3.5 * d, 9 * d, 10 * 3.5 * d};
+    const auto placed = random_particles(300, extent, rng, 0);
+    double expected = 0;
+    for (const auto& q : placed) expected += shapes[q.shape].volume;
+    auto particles = make_particles(placed);
+    fluidize::ShapeTable<TestMemSpace> table(shapes);
+    Coupling coupling(p.grid, 1.205, 1.8e-5, DragLaw::hoelzer_sommerfeld, table, particles.size());
+    coupling.locate(particles);
+    EXPECT_NEAR(solid_volume_in_cells(coupling, p.grid) / expected, 1.0, 1e-13) << "ny = " << ny;
+  }
+}
+
+// A particle that moves across a face hands its volume over gradually (no jump of a whole
+// particle volume) and never loses any.
+TEST(GasCoupling, PorosityChangesSmoothlyAsAParticleCrossesAFace) {
+  const double d = 1e-3, cell = 3 * d;
+  GasParameters p = column(4, 1, 4, cell, 2 * d);
+  const auto shapes = mixed_shapes(d);
+  fluidize::ShapeTable<TestMemSpace> table(shapes);
+  double previous = -1, largest_jump = 0;
+  for (int s = 0; s <= 60; ++s) {
+    PlacedParticle one;
+    one.position = {cell * (1.5 + s / 60.0), d, 1.5 * cell};
+    one.orientation = Quat{1, 0, 0, 0};
+    auto particles = make_particles({one});
+    Coupling coupling(p.grid, 1.205, 1.8e-5, DragLaw::hoelzer_sommerfeld, table, 1);
+    coupling.locate(particles);
+    auto eps = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), coupling.porosity());
+    const double in_cell_1 = (1 - eps(p.grid.cell(1, 0, 1))) * p.grid.cell_volume() / shapes[0].volume;
+    const double in_cell_2 = (1 - eps(p.grid.cell(2, 0, 1))) * p.grid.cell_volume() / shapes[0].volume;
+    EXPECT_NEAR(in_cell_1 + in_cell_2, 1.0, 1e-14);
+    if (previous >= 0) largest_jump = std::fmax(largest_jump, std::abs(in_cell_1 - previous));
+    previous = in_cell_1;
+  }
+  EXPECT_NEAR(previous, 0.0, 1e-14);  // ended wholly in cell 2
+  EXPECT_LT(largest_jump, 0.1);       // 256 samples, 1/60 of a cell (1/20 d_p) per move
+}
+
+// Newton's third law between the phases: after the gas step the sum of the forces on the
+// particles equals minus what the gas received, to round-off.
+TEST(GasCoupling, ForceOnParticlesIsMinusForceOnGasEachStep) {
+  std::mt19937_64 rng(11);
+  const double d = 1e-3;
+  const auto shapes = mixed_shapes(d);
+  for (int ny : {1, 2}) {
+    GasParameters p = column(6, ny, 12, 3 * d, 6 * d);
+    p.superficial_velocity = 0.4;
+    p.dt = 2e-4;
+    const Vec3 extent{18 * d, 6 * d, 36 * d};
+    auto particles = make_particles(random_particles(400, extent, rng, 0.3));
+    fluidize::ShapeTable<TestMemSpace> table(shapes);
+    Coupling coupling(p.grid, p.density, p.viscosity, DragLaw::hoelzer_sommerfeld, table, particles.size());
+    Gas gas(p);
+    coupling.locate(particles);
+    gas.initialize(coupling.porosity());
+    Kokkos::View<double* [3], TestMemSpace> force("force", particles.size());
+    for (int s = 0; s < 5; ++s) {
+      coupling.exchange_coefficients(particles, gas);
+      const auto report = gas.step(coupling.porosity(), coupling.drag_coefficient(), coupling.drag_source());
+      ASSERT_TRUE(report.cg_converged);
+      coupling.particle_forces(particles, gas, force);
+      const auto t = coupling.totals(gas);
+      const double scale = fluidize::norm(t.drag) + fluidize::norm(t.pressure);
+      ASSERT_GT(scale, 0);
+      EXPECT_LT(fluidize::norm(t.on_particles + t.on_gas), 1e-12 * scale) << "ny " << ny << " step " << s;
+    }
+  }
+}
+
+// Spheres of d_p on a regular lattice, 27 per cell, none crossing a face: uniform porosity
+// 1 - pi/6 * 27 d^3 / dV. Steady gas through the fixed bed: -dp/dz - rho g = n f_d(eps, U/eps)/eps.
+struct FrozenBedResult {
+  double measured, predicted, ergun, eps;
+};
+
+FrozenBedResult frozen_bed(DragLaw law, double U) {
+  const double d = 1e-3, cell = 3 * d;
+  GasParameters p = column(4, 1, 24, cell, cell);
+  p.superficial_velocity = U;
+  p.dt = 1e-4;
+  p.gravity = {0, 0, -9.81};
+  std::vector<PlacedParticle> placed;
+  for (int k = 2; k < 18; ++k)
+    for (int i = 0; i < 4; ++i)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          for (int c = 0; c < 3; ++c) {
+            PlacedParticle q;
+            q.position = {(i + (a + 0.5) / 3) * cell, (b + 0.5) / 3 * cell, (k + (c + 0.5) / 3) * cell};
+            q.orientation = Quat{1, 0, 0, 0};
+            placed.push_back(q);
+          }
+  const std::vector<Shape> shapes{fluidize::make_spheroid(d, 1.0, 1349.5)};
+  fluidize::ShapeTable<TestMemSpace> table(shapes);
+  auto particles = make_particles(placed);
+  Coupling coupling(p.grid, p.density, p.viscosity, law, table, particles.size());
+  Gas gas(p);
+  coupling.locate(particles);
+  gas.initialize(coupling.porosity());
+  Kokkos::View<double* [3], TestMemSpace> force("force", particles.size());
+  for (int s = 0; s < 300; ++s) {
+    coupling.exchange_coefficients(particles, gas);
+    gas.step(coupling.porosity(), coupling.drag_coefficient(), coupling.drag_source());
+  }
+  const int k1 = 6, k2 = 14;
+  FrozenBedResult r;
+  r.measured = -(gas.layer_mean_pressure(k2) - gas.layer_mean_pressure(k1)) / ((k2 - k1) * cell) - p.density * 9.81;
+  r.eps = 1 - 27 * shapes[0].volume / p.grid.cell_volume();
+  fluidize::DragInput in;
+  in.slip = {0, 0, U / r.eps};
+  in.porosity = r.eps;
+  in.d_p = d;
+  in.rho_f = p.density;
+  in.mu_f = p.viscosity;
+  in.r_e = in.r_p = 0.5 * d;
+  const double f = law == DragLaw::ergun_wen_yu ? norm(fluidize::ergun_wen_yu_drag(in))
+                                                : norm(fluidize::hoelzer_sommerfeld_drag(in));
+  const double n = 27 / p.grid.cell_volume();
+  r.predicted = n * f / r.eps;
+  const double e = r.eps;
+  r.ergun = 150 * p.viscosity * (1 - e) * (1 - e) * U / (e * e * e * d * d) + 1.75 * p.density * (1 - e) * U * U / (e * e * e * d);
+  return r;
+}
+
+TEST(GasCoupling, FrozenPackedBedFollowsItsDragLawAndErgun) {
+  for (double U : {0.05, 0.3, 1.0}) {
+    const auto hs = frozen_bed(DragLaw::hoelzer_sommerfeld, U);
+    EXPECT_NEAR(hs.measured / hs.predicted, 1.0, 0.02) << "U " << U;
+    // Hoelzer-Sommerfeld with Di Felice's voidage function is known to fall below Ergun in packed
+    // beds (Di Felice fitted expanded beds; e.g. Beetstra et al. 2007 find it 30-50 % low at
+    // eps 0.4-0.5): here it gives 0.66 of Ergun at eps = 0.476 over Re 3 to 60.
+    EXPECT_GT(hs.measured / hs.ergun, 0.55) << "U " << U;
+    EXPECT_LT(hs.measured / hs.ergun, 0.80) << "U " << U;
+    const auto er = frozen_bed(DragLaw::ergun_wen_yu, U);
+    EXPECT_NEAR(er.measured / er.predicted, 1.0, 0.02) << "U " << U;
+    EXPECT_NEAR(er.measured / er.ergun, 1.0, 0.02) << "U " << U;
+    std::printf("U %.2f eps %.4f: HS %.2f (law %.2f, Ergun %.2f) Pa/m; Ergun law %.2f Pa/m\n", U, hs.eps,
+                hs.measured, hs.predicted, hs.ergun, er.measured);
+  }
+}
+
+}  // namespace
