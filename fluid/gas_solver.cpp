@@ -9,7 +9,7 @@
 
 namespace fluidize {
 
-using gas_detail::cross_component;
+using gas_detail::momentum_flux;
 using gas_detail::face_porosity;
 using gas_detail::FaceTriple;
 using gas_detail::shifted_face_value;
@@ -77,9 +77,9 @@ void GasSolver<ExecSpace>::initialize(CellView porosity) {
 // B, S and s on the interior faces: each cell's value shared among its coupling faces along d,
 // the adjoint of the particles reading a cell's velocity as the mean over those faces.
 template <class ExecSpace>
-void GasSolver<ExecSpace>::face_coefficients(CellView drag_coefficient, CellVecView drag_source) {
+void GasSolver<ExecSpace>::face_coefficients(CellView solid_fraction, CellView drag_coefficient,
+                                             CellVecView drag_source) {
   const GasGrid g = params_.grid;
-  const auto eps = eps_;
   for (int d = 0; d < 3; ++d) {
     const auto solid = solid_face_[d];
     const auto drag = drag_face_[d];
@@ -99,7 +99,7 @@ void GasSolver<ExecSpace>::face_coefficients(CellView drag_coefficient, CellVecV
             for (int t = 0; t < count; ++t) {
               int faces[2];
               const double share = 1.0 / g.coupling_faces(d, positions[t], faces);
-              s += share * (1 - eps(cells[t]));
+              s += share * solid_fraction(cells[t]);
               b += share * drag_coefficient(cells[t]);
               src += share * drag_source(cells[t], d);
             }
@@ -117,7 +117,7 @@ void GasSolver<ExecSpace>::predict_velocity() {
   const double rho = params_.density, mu = params_.viscosity, dt = params_.dt, U = params_.superficial_velocity;
   const double gravity[3] = {params_.gravity.x, params_.gravity.y, params_.gravity.z};
   const FaceTriple<Kokkos::View<double*, memory_space>> vel{u_[0], u_[1], u_[2]};
-  const auto eps = eps_;
+  const auto eps = eps_, eps_prev = eps_prev_;
   for (int d = 0; d < 3; ++d) {
     const auto ud = u_[d];
     const auto uh = u_hat_[d];
@@ -142,18 +142,19 @@ void GasSolver<ExecSpace>::predict_velocity() {
           }
           const double phi = ud(f);
           const double eps_f = face_porosity(g, eps, d, c);
+          const double eps_old = face_porosity(g, eps_prev, d, c);
           double advection = 0, laplacian = 0;
           for (int e = 0; e < 3; ++e) {
             const double he = g.spacing(e);
             const double lower = shifted_face_value(g, ud, d, c, e, -1);
             const double upper = shifted_face_value(g, ud, d, c, e, +1);
-            const double carrier = e == d ? phi : cross_component(g, vel[e], d, c, e);
-            advection += carrier * (carrier > 0 ? phi - lower : upper - phi) / he;
+            advection += (momentum_flux(g, eps_prev, vel, d, c, e, +1) - momentum_flux(g, eps_prev, vel, d, c, e, -1)) / he;
             laplacian += (upper - 2 * phi + lower) / (he * he);
           }
+          // Conservative form: d(rho eps u)/dt + div(rho eps u u), fluxes with the old porosity.
           const double inertia = rho * eps_f / dt;
           const double denominator = inertia + drag(f);
-          uh(f) = (inertia * phi - rho * eps_f * advection + mu * eps_f * laplacian + source(f) + rho * eps_f * g_d) /
+          uh(f) = (rho * eps_old / dt * phi - rho * advection + mu * eps_f * laplacian + source(f) + rho * eps_f * g_d) /
                   denominator;
           a(f) = (1 - solid(f)) / denominator;
           kf(f) = eps_f * a(f) / (hd * hd);
@@ -349,11 +350,12 @@ GasStepReport GasSolver<ExecSpace>::measure() const {
 }
 
 template <class ExecSpace>
-GasStepReport GasSolver<ExecSpace>::step(CellView porosity, CellView drag_coefficient, CellVecView drag_source) {
+GasStepReport GasSolver<ExecSpace>::step(CellView porosity, CellView solid_fraction, CellView drag_coefficient,
+                                         CellVecView drag_source) {
   if (have_previous_) Kokkos::deep_copy(eps_prev_, eps_);
   Kokkos::deep_copy(eps_, porosity);
   if (!have_previous_) Kokkos::deep_copy(eps_prev_, eps_);
-  face_coefficients(drag_coefficient, drag_source);
+  face_coefficients(solid_fraction, drag_coefficient, drag_source);
   predict_velocity();
   assemble_pressure_rhs();
   double relative = 0;

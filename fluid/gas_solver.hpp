@@ -2,14 +2,14 @@
 // The locally averaged gas equations (MODEL.md 5, seed eq. 3-4) on the staggered grid, in the same
 // execution space as the particles:
 //   d(eps)/dt + div(eps u) = 0
-//   rho eps (du/dt + u . grad u) = -(1 - s) grad p - (B u - S) + mu eps lap u + rho eps g
+//   d(rho eps u)/dt + div(rho eps u u) = -(1 - s) grad p - (B u - S) + mu eps lap u + rho eps g
 // where u is the interstitial velocity, B [kg/(m^3 s)] and S [N/m^3] are the particles' drag
 // coefficient and source per unit volume and s their solid fraction, all moved to the faces by
 // the adjoint of the interpolation the particles read the gas with (fluid/particle_gas_coupling.hpp),
-// so the force the gas feels is exactly minus the sum of the particle-fluid forces. The momentum
-// equation is the non-conservative form, equal to the conservative one where continuity holds.
+// so the force the gas feels is exactly minus the sum of the particle-fluid forces. Advection is
+// in conservative (flux) form, so the gas's own momentum is conserved too.
 //
-// One step (fractional step / pressure projection): explicit advection (first-order upwind) and
+// One step (fractional step / pressure projection): explicit advection (first-order upwind fluxes) and
 // viscosity, implicit drag, then a pressure Poisson equation
 //   -div(eps a grad p) = -(eps^{n+1} - eps^n)/dt - div(eps u_hat),   a = (1 - s)/(rho eps/dt + B),
 // solved by Jacobi-preconditioned CG with reproducible dot products, so that the averaged
@@ -56,9 +56,10 @@ class GasSolver {
   void initialize(CellView porosity);
 
   // One gas step with the porosity at the new time and the particles' coupling fields (per cell,
-  // per unit volume): drag_coefficient B, drag_source S = sum beta v / dV. The first step after
-  // initialize() takes d(eps)/dt = 0.
-  GasStepReport step(CellView porosity, CellView drag_coefficient, CellVecView drag_source);
+  // per unit volume): solid_fraction = sum V_i / dV (passed as such, not as 1 - eps, which would
+  // lose its digits in dilute cells), drag_coefficient B, drag_source S = sum beta v / dV. The
+  // first step after initialize() takes d(eps)/dt = 0.
+  GasStepReport step(CellView porosity, CellView solid_fraction, CellView drag_coefficient, CellVecView drag_source);
 
   const GasParameters& parameters() const { return params_; }
   const GasGrid& grid() const { return params_.grid; }
@@ -87,7 +88,7 @@ class GasSolver {
   CellView previous_porosity() const { return eps_prev_; }
 
   // Phases of step(), public only because nvcc allows no device lambda in a private member.
-  void face_coefficients(CellView drag_coefficient, CellVecView drag_source);
+  void face_coefficients(CellView solid_fraction, CellView drag_coefficient, CellVecView drag_source);
   void predict_velocity();
   void assemble_pressure_rhs();
   void correct_velocity();

@@ -1,7 +1,7 @@
 #pragma once
 // Device helpers of the staggered gas grid: neighbouring face values with the boundary
-// conditions applied, velocity components interpolated to another component's faces, and the
-// porosity a face carries in the continuity fluxes.
+// conditions applied, the porosity a face carries in the continuity fluxes, and the momentum
+// fluxes through the control volume around a face.
 #include <Kokkos_Core.hpp>
 
 #include "fluid/gas_grid.hpp"
@@ -43,23 +43,6 @@ KOKKOS_INLINE_FUNCTION double shifted_face_value(const GasGrid& g, const V& ud, 
   return ud(g.face(d, s[0], s[1], s[2]));
 }
 
-// Component e of the velocity at the interior d-face c: the mean of the four e-faces of the two
-// cells beside it.
-template <class V>
-KOKKOS_INLINE_FUNCTION double cross_component(const GasGrid& g, const V& ue, int d, const int c[3], int e) {
-  int below[3] = {c[0], c[1], c[2]};
-  below[d] = g.cell_below_face(d, c[d]);
-  double sum = 0;
-  for (int side = 0; side < 2; ++side) {
-    int f[3] = {side == 0 ? below[0] : c[0], side == 0 ? below[1] : c[1], side == 0 ? below[2] : c[2]};
-    const int m = f[e];
-    sum += ue(g.face(e, f[0], f[1], f[2]));
-    f[e] = g.face_above_cell(e, m);
-    sum += ue(g.face(e, f[0], f[1], f[2]));
-  }
-  return 0.25 * sum;
-}
-
 // The porosity of the d-face c in the continuity flux eps u: the mean of the two cells beside an
 // interior face, the one cell's value at the distributor and the open top, 0 at a wall.
 template <class V>
@@ -71,6 +54,52 @@ KOKKOS_INLINE_FUNCTION double face_porosity(const GasGrid& g, const V& eps, int 
   if (kind == FaceKind::inflow) return eps(g.cell(c[0], c[1], c[2]));
   if (kind == FaceKind::outflow) return eps(g.cell(below[0], below[1], below[2]));
   return 0.5 * (eps(g.cell(below[0], below[1], below[2])) + eps(g.cell(c[0], c[1], c[2])));
+}
+
+// The continuity flux eps u through the e-face at f (porosity `eps` of the time it belongs to).
+template <class E, class V>
+KOKKOS_INLINE_FUNCTION double continuity_flux(const GasGrid& g, const E& eps, const V& ue, int e, const int f[3]) {
+  return face_porosity(g, eps, e, f) * ue(g.face(e, f[0], f[1], f[2]));
+}
+
+// Flux of the d-velocity through side `step` (+1 or -1) along e of the control volume around the
+// interior d-face c: the continuity flux eps u_e at that side (interpolated from the faces that
+// meet there) times the upwind value of u_d. Upwind values beyond a wall or the distributor are
+// the boundary's (zero); beyond the open top, the face's own. Summed over all momentum faces,
+// these fluxes cancel pairwise: the advection term conserves momentum.
+template <class E, class V>
+KOKKOS_INLINE_FUNCTION double momentum_flux(const GasGrid& g, const E& eps, const FaceTriple<V>& vel, int d,
+                                            const int c[3], int e, int step) {
+  const V& ud = vel[d];
+  const double phi = ud(g.face(d, c[0], c[1], c[2]));
+  double mass = 0, neighbor = 0;
+  if (e == d) {
+    int nb[3] = {c[0], c[1], c[2]};
+    const int n = g.face_count_along(d);
+    nb[d] = g.periodic(d) ? ((c[d] + step) % n + n) % n : c[d] + step;
+    mass = 0.5 * (continuity_flux(g, eps, ud, d, c) + continuity_flux(g, eps, ud, d, nb));
+    neighbor = ud(g.face(d, nb[0], nb[1], nb[2]));
+  } else {
+    int below[3] = {c[0], c[1], c[2]}, above[3] = {c[0], c[1], c[2]};
+    below[d] = g.cell_below_face(d, c[d]);
+    if (step > 0) {
+      below[e] = g.face_above_cell(e, below[e]);
+      above[e] = g.face_above_cell(e, above[e]);
+    }
+    mass = 0.5 * (continuity_flux(g, eps, vel[e], e, below) + continuity_flux(g, eps, vel[e], e, above));
+    const int n = g.cells_along(e);
+    int m = c[e] + step;
+    if (g.periodic(e)) m = ((m % n) + n) % n;
+    if (m < 0 || m >= n) {
+      neighbor = (e == 2 && m >= n) ? phi : 0.0;
+    } else {
+      int s[3] = {c[0], c[1], c[2]};
+      s[e] = m;
+      neighbor = ud(g.face(d, s[0], s[1], s[2]));
+    }
+  }
+  const double upwind = step > 0 ? (mass > 0 ? phi : neighbor) : (mass > 0 ? neighbor : phi);
+  return mass * upwind;
 }
 
 }  // namespace fluidize::gas_detail

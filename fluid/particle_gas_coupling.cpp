@@ -93,6 +93,7 @@ ParticleGasCoupling<ExecSpace>::ParticleGasCoupling(const GasGrid& grid, double 
   base_cell_ = Kokkos::View<int*, memory_space>("coupling.base_cell", n_);
   fraction_ = Kokkos::View<double* [8], memory_space>("coupling.fraction", n_);
   porosity_ = CellView("coupling.porosity", cells);
+  solid_fraction_ = CellView("coupling.solid_fraction", cells);
   drag_coefficient_ = CellView("coupling.drag_coefficient", cells);
   drag_source_ = CellVecView("coupling.drag_source", cells);
   cell_velocity_ = CellVecView("coupling.cell_velocity", cells);
@@ -157,10 +158,13 @@ void ParticleGasCoupling<ExecSpace>::locate(const ParticleState<memory_space>& p
   gather_to_cells(particle_values_, cell_values_);
   const auto cell_values = cell_values_;
   const auto eps = porosity_;
+  const auto solid = solid_fraction_;
   const double volume = g.cell_volume();
   Kokkos::parallel_for(
-      "coupling::porosity", Kokkos::RangePolicy<ExecSpace>(0, g.num_cells()),
-      KOKKOS_LAMBDA(const int c) { eps(c) = 1 - cell_values(c, 0) / volume; });
+      "coupling::porosity", Kokkos::RangePolicy<ExecSpace>(0, g.num_cells()), KOKKOS_LAMBDA(const int c) {
+        solid(c) = cell_values(c, 0) / volume;
+        eps(c) = 1 - solid(c);
+      });
 }
 
 // per_cell(c, q) = sum over particles p and slots s with slot_cell(p, s) = c of fraction(p, s) *

@@ -49,6 +49,7 @@ class ParticleGasCoupling {
   // the porosity per cell.
   void locate(const ParticleState<memory_space>& particles);
   CellView porosity() const { return porosity_; }
+  CellView solid_fraction() const { return solid_fraction_; }  // sum f_ic V_i / dV, = 1 - porosity
 
   // beta_i from the gas as it is now (porosity, velocity) and the particles' velocities; B and S.
   void exchange_coefficients(const ParticleState<memory_space>& particles, const GasSolver<ExecSpace>& gas);
@@ -65,6 +66,8 @@ class ParticleGasCoupling {
   // Porosity and slip seen by each particle at the last exchange (output, tests).
   Kokkos::View<double*, memory_space> particle_porosity() const { return particle_eps_; }
   Kokkos::View<double*, memory_space> particle_beta() const { return beta_; }
+  // Cell-centre gas velocity of the last particle_forces (what the particles read) [m/s].
+  CellVecView cell_velocity() const { return cell_velocity_; }
 
   // Phases, public only because nvcc allows no device lambda in a private member function.
   void gather_to_cells(Kokkos::View<double* [4], memory_space> per_particle, Kokkos::View<double* [4], memory_space> per_cell);
@@ -80,7 +83,7 @@ class ParticleGasCoupling {
   Kokkos::View<int*, memory_space> base_cell_;       // lower corner of each particle's 2x2x2 stencil
   Kokkos::View<double* [8], memory_space> fraction_; // volume fraction per stencil slot
   Kokkos::View<int*, memory_space> bin_offsets_, bin_members_;
-  CellView porosity_, drag_coefficient_;
+  CellView porosity_, solid_fraction_, drag_coefficient_;
   CellVecView drag_source_;
   CellVecView cell_velocity_, cell_gradient_;
   Kokkos::View<double* [4], memory_space> particle_values_, cell_values_;

@@ -8,6 +8,17 @@
 
 namespace fluidize {
 
+// The gas beside the particles, cell-centred on the gas grid (x fastest, then y, then z).
+struct GasSnapshotFields {
+  int nx = 0, ny = 0, nz = 0;  // 0: no gas in this snapshot
+  double origin[3] = {0, 0, 0};   // the grid's lower corner [m]
+  double spacing[3] = {0, 0, 0};  // cell edges [m]
+  std::vector<double> porosity;   // n cells
+  std::vector<double> pressure;   // n cells [Pa]
+  std::vector<double> velocity;   // 3 per cell: interstitial gas velocity at the centre [m/s]
+  std::size_t cells() const { return static_cast<std::size_t>(nx) * ny * nz; }
+};
+
 struct ParticleSnapshot {  // host arrays, row-major, one row per particle
   double time = 0;
   long long step = 0;
@@ -18,6 +29,7 @@ struct ParticleSnapshot {  // host arrays, row-major, one row per particle
   std::vector<double> semi_axes;     // 3n (a, b, c) of each particle
   std::vector<double> velocity, angular_velocity, force, torque;  // 3n each
   std::vector<int> coordination;     // n
+  GasSnapshotFields gas;             // empty (nx = 0) for a DEM-only run
   std::size_t size() const { return id.size(); }
 };
 
@@ -27,6 +39,8 @@ struct ParticleSnapshot {  // host arrays, row-major, one row per particle
 //   axes_tensor (n,9)   R diag(2a, 2b, 2c) R^T, row-major: ParaView's Tensor Glyph with its default
 //                       sphere of radius 0.5 scales the sphere by the eigenvalues along the
 //                       eigenvectors and so draws each particle's true ellipsoid.
+// With gas, the same file holds gas_porosity, gas_pressure (nz, ny, nx) and gas_velocity
+// (nz, ny, nx, 3) as cell data of a second XDMF grid (3DCoRectMesh) at the same time.
 class SnapshotWriter {
  public:
   // A new series: creates the directory if needed and removes snapshot files
@@ -52,6 +66,9 @@ class SnapshotWriter {
     double time = 0;
     long long step = 0;
     std::size_t particles = 0;
+    int gas_cells[3] = {0, 0, 0};
+    double gas_origin[3] = {0, 0, 0};
+    double gas_spacing[3] = {0, 0, 0};
   };
   SnapshotWriter(std::string directory, std::vector<Entry> entries);
   void write_xdmf() const;

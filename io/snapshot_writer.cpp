@@ -88,6 +88,10 @@ void validate(const ParticleSnapshot& s) {
   require_length("angular_velocity", s.angular_velocity.size(), n, 3);
   require_length("force", s.force.size(), n, 3);
   require_length("torque", s.torque.size(), n, 3);
+  const std::size_t cells = s.gas.cells();
+  if (s.gas.porosity.size() != cells || s.gas.pressure.size() != cells || s.gas.velocity.size() != 3 * cells)
+    throw std::invalid_argument("ParticleSnapshot: the gas arrays do not match the gas grid's " + std::to_string(cells) +
+                                " cells");
 }
 
 Quat particle_rotation(const ParticleSnapshot& s, std::size_t i) {
@@ -138,6 +142,17 @@ void write_snapshot_file(const std::string& path, const ParticleSnapshot& s) {
   file.write_dataset("torque", {n, 3}, s.torque.data());
   file.write_dataset("orientation", {n, 3}, symmetry_axes(s).data());
   file.write_dataset("axes_tensor", {n, 9}, axes_tensors(s).data());
+  if (s.gas.cells() > 0) {
+    const GasSnapshotFields& g = s.gas;
+    const hsize_t nx = g.nx, ny = g.ny, nz = g.nz;
+    file.write_dataset("gas_porosity", {nz, ny, nx}, g.porosity.data());
+    file.write_dataset("gas_pressure", {nz, ny, nx}, g.pressure.data());
+    file.write_dataset("gas_velocity", {nz, ny, nx, 3}, g.velocity.data());
+    const long long dims[3] = {g.nx, g.ny, g.nz};
+    file.write_dataset("gas_grid_cells", {3}, dims);
+    file.write_dataset("gas_grid_origin", {3}, g.origin);
+    file.write_dataset("gas_grid_spacing", {3}, g.spacing);
+  }
   file.close();
 }
 
@@ -201,6 +216,16 @@ SnapshotWriter SnapshotWriter::resume(std::string directory, double time) {
       entry.time = file.read_attribute<double>("time");
       entry.step = file.read_attribute<long long>("step");
       entry.particles = file.read_dataset<long long>("id").size();
+      if (file.has_child("gas_grid_cells")) {
+        const auto cells = file.read_dataset<long long>("gas_grid_cells");
+        const auto origin = file.read_dataset<double>("gas_grid_origin");
+        const auto spacing = file.read_dataset<double>("gas_grid_spacing");
+        for (int k = 0; k < 3; ++k) {
+          entry.gas_cells[k] = static_cast<int>(cells.at(k));
+          entry.gas_origin[k] = origin.at(k);
+          entry.gas_spacing[k] = spacing.at(k);
+        }
+      }
     }
     if (entry.time <= time) {
       kept.push_back(entry);
@@ -229,7 +254,15 @@ void SnapshotWriter::write(const ParticleSnapshot& snapshot) {
     throw;
   }
   replace_file(temporary, path);
-  entries_.push_back({index, snapshot.time, snapshot.step, snapshot.size()});
+  Entry entry{index, snapshot.time, snapshot.step, snapshot.size()};
+  entry.gas_cells[0] = snapshot.gas.nx;
+  entry.gas_cells[1] = snapshot.gas.ny;
+  entry.gas_cells[2] = snapshot.gas.nz;
+  for (int k = 0; k < 3; ++k) {
+    entry.gas_origin[k] = snapshot.gas.origin[k];
+    entry.gas_spacing[k] = snapshot.gas.spacing[k];
+  }
+  entries_.push_back(entry);
   write_xdmf();
 }
 
@@ -244,8 +277,13 @@ void SnapshotWriter::write_xdmf() const {
       << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const Entry& e : entries_) {
     const std::string file = snapshot_file_name(e.index);
-    out << "      <Grid Name=\"" << file.substr(0, file.size() - std::string(file_suffix).size())
-        << "\" GridType=\"Uniform\">\n"
+    const std::string name = file.substr(0, file.size() - std::string(file_suffix).size());
+    const bool gas = e.gas_cells[0] > 0;
+    // With gas, each time is a spatial collection of the particles and the gas grid.
+    if (gas)
+      out << "      <Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+          << "        <Time Value=\"" << e.time << "\"/>\n";
+    out << "      <Grid Name=\"" << (gas ? "particles" : name) << "\" GridType=\"Uniform\">\n"
         << "        <Time Value=\"" << e.time << "\"/>\n"
         << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << e.particles
         << "\" NodesPerElement=\"1\"/>\n"
@@ -259,6 +297,29 @@ void SnapshotWriter::write_xdmf() const {
           << "        </Attribute>\n";
     }
     out << "      </Grid>\n";
+    if (gas) {
+      // CoRectMesh dimensions are points, slowest (z) first; cell data has one fewer per axis.
+      const std::size_t cells = static_cast<std::size_t>(e.gas_cells[0]) * e.gas_cells[1] * e.gas_cells[2];
+      out << "      <Grid Name=\"gas\" GridType=\"Uniform\">\n"
+          << "        <Time Value=\"" << e.time << "\"/>\n"
+          << "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" << e.gas_cells[2] + 1 << ' '
+          << e.gas_cells[1] + 1 << ' ' << e.gas_cells[0] + 1 << "\"/>\n"
+          << "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
+          << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
+          << e.gas_origin[2] << ' ' << e.gas_origin[1] << ' ' << e.gas_origin[0] << "</DataItem>\n"
+          << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
+          << e.gas_spacing[2] << ' ' << e.gas_spacing[1] << ' ' << e.gas_spacing[0] << "</DataItem>\n"
+          << "        </Geometry>\n";
+      const char* fields[3] = {"gas_porosity", "gas_pressure", "gas_velocity"};
+      for (int k = 0; k < 3; ++k) {
+        out << "        <Attribute Name=\"" << fields[k] + 4 << "\" AttributeType=\"" << (k == 2 ? "Vector" : "Scalar")
+            << "\" Center=\"Cell\">\n"
+            << "          " << data_item(file, fields[k], cells, k == 2 ? 3 : 1, "Float", 8) << "\n"
+            << "        </Attribute>\n";
+      }
+      out << "      </Grid>\n"
+          << "      </Grid>\n";
+    }
   }
   out << "    </Grid>\n"
       << "  </Domain>\n"

@@ -33,11 +33,10 @@ GasParameters channel(int nx, int nz, double width, double height, double U) {
 }
 
 struct NoParticles {
-  Solver::CellView porosity, drag;
+  Solver::CellView porosity, solid, drag;
   Solver::CellVecView source;
-  explicit NoParticles(int cells, double eps = 1.0)
-      : porosity("eps", cells), drag("B", cells), source("S", cells) {
-    Kokkos::deep_copy(porosity, eps);
+  explicit NoParticles(int cells) : porosity("eps", cells), solid("s", cells), drag("B", cells), source("S", cells) {
+    Kokkos::deep_copy(porosity, 1.0);
   }
 };
 
@@ -76,7 +75,7 @@ TEST(GasColumn, ChannelDevelopsPoiseuilleFlowWithTheWallFrictionPressureGradient
   gas.initialize(none.porosity);
   fluidize::GasStepReport report;
   const int steps = static_cast<int>(12 * W * W / nu / p.dt / (pi * pi));  // slowest mode decays e^-12
-  for (int s = 0; s < steps; ++s) report = gas.step(none.porosity, none.drag, none.source);
+  for (int s = 0; s < steps; ++s) report = gas.step(none.porosity, none.solid, none.drag, none.source);
   EXPECT_TRUE(report.cg_converged);
   EXPECT_LT(report.continuity_residual, 1e-9 * U / p.grid.h.z);
 
@@ -125,7 +124,7 @@ TEST(GasColumn, AveragedContinuityHoldsWithATimeDependentPorosity) {
   gas.initialize(field.porosity);
   for (int s = 1; s <= 40; ++s) {
     set_porosity(s * p.dt);
-    const auto report = gas.step(field.porosity, field.drag, field.source);
+    const auto report = gas.step(field.porosity, field.solid, field.drag, field.source);
     ASSERT_TRUE(report.cg_converged) << "step " << s;
     // d(eps)/dt is ~ 0.2 * 2 pi * 5 = 6 1/s here; the residual must be round-off against it.
     EXPECT_LT(report.continuity_residual, 1e-8) << "step " << s;
@@ -140,7 +139,7 @@ TEST(GasColumn, QuiescentColumnIsHydrostatic) {
   Solver gas(p);
   NoParticles none(p.grid.num_cells());
   gas.initialize(none.porosity);
-  for (int s = 0; s < 5; ++s) gas.step(none.porosity, none.drag, none.source);
+  for (int s = 0; s < 5; ++s) gas.step(none.porosity, none.solid, none.drag, none.source);
   for (int k = 0; k < p.grid.nz; ++k) {
     const double z = (k + 0.5) * p.grid.h.z;
     EXPECT_NEAR(gas.layer_mean_pressure(k), p.density * 9.81 * (0.1 - z), 1e-9) << "layer " << k;

@@ -134,7 +134,7 @@ TEST(GasCoupling, ForceOnParticlesIsMinusForceOnGasEachStep) {
     Kokkos::View<double* [3], TestMemSpace> force("force", particles.size());
     for (int s = 0; s < 5; ++s) {
       coupling.exchange_coefficients(particles, gas);
-      const auto report = gas.step(coupling.porosity(), coupling.drag_coefficient(), coupling.drag_source());
+      const auto report = gas.step(coupling.porosity(), coupling.solid_fraction(), coupling.drag_coefficient(), coupling.drag_source());
       ASSERT_TRUE(report.cg_converged);
       coupling.particle_forces(particles, gas, force);
       const auto t = coupling.totals(gas);
@@ -178,7 +178,7 @@ FrozenBedResult frozen_bed(DragLaw law, double U) {
   Kokkos::View<double* [3], TestMemSpace> force("force", particles.size());
   for (int s = 0; s < 300; ++s) {
     coupling.exchange_coefficients(particles, gas);
-    gas.step(coupling.porosity(), coupling.drag_coefficient(), coupling.drag_source());
+    gas.step(coupling.porosity(), coupling.solid_fraction(), coupling.drag_coefficient(), coupling.drag_source());
   }
   const int k1 = 6, k2 = 14;
   FrozenBedResult r;

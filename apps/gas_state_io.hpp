@@ -1,0 +1,49 @@
+#pragma once
+// The gas side of checkpoints and snapshots: the coupler's state as named checkpoint arrays, and
+// the cell-centred gas fields for the particle snapshot files.
+#include <vector>
+
+#include "fluid/cfd_dem_coupler.hpp"
+#include "io/checkpoint.hpp"
+#include "io/particle_snapshot.hpp"
+
+namespace fluidize {
+
+// Where the gas phase stands in a run, besides the fields.
+struct GasPhaseRecord {
+  bool active = false;
+  long long start_step = 0;
+  double start_time = 0;
+  std::vector<double> sample_time, sample_pressure_drop;  // every gas step since the start
+};
+
+void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseRecord& record);
+// False when the checkpoint holds no gas state (it was written before the gas started or by a
+// DEM-only case); throws std::runtime_error naming a missing entry otherwise.
+bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& record);
+
+template <class ExecSpace>
+GasSnapshotFields gas_snapshot(const CfdDemCoupler<ExecSpace>& coupler) {
+  GasSnapshotFields g;
+  const GasGrid& grid = coupler.gas().grid();
+  g.nx = grid.nx;
+  g.ny = grid.ny;
+  g.nz = grid.nz;
+  const double origin[3] = {grid.lo.x, grid.lo.y, grid.lo.z}, spacing[3] = {grid.h.x, grid.h.y, grid.h.z};
+  for (int k = 0; k < 3; ++k) {
+    g.origin[k] = origin[k];
+    g.spacing[k] = spacing[k];
+  }
+  auto eps = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), coupler.gas().porosity());
+  auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), coupler.gas().pressure());
+  auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), coupler.exchange().cell_velocity());
+  const int n = grid.num_cells();
+  g.porosity.assign(eps.data(), eps.data() + n);
+  g.pressure.assign(p.data(), p.data() + n);
+  g.velocity.resize(3 * n);
+  for (int c = 0; c < n; ++c)
+    for (int d = 0; d < 3; ++d) g.velocity[3 * c + d] = u(c, d);
+  return g;
+}
+
+}  // namespace fluidize

@@ -1,0 +1,164 @@
+#include "fluid/cfd_dem_coupler.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/backends.hpp"
+#include "kernels/deterministic_sum.hpp"
+
+namespace fluidize {
+
+namespace {
+
+template <class View>
+std::vector<double> to_host(const View& v) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  return std::vector<double>(h.data(), h.data() + h.size());
+}
+
+template <class View>
+void from_host(const View& v, const std::vector<double>& values, const char* name) {
+  if (values.size() != v.size())
+    throw std::runtime_error(std::string("checkpoint: gas array '") + name + "' has " + std::to_string(values.size()) +
+                             " values, the case needs " + std::to_string(v.size()));
+  auto h = Kokkos::create_mirror_view(v);
+  for (std::size_t k = 0; k < values.size(); ++k) h.data()[k] = values[k];
+  Kokkos::deep_copy(v, h);
+}
+
+}  // namespace
+
+template <class ExecSpace>
+CfdDemCoupler<ExecSpace>::CfdDemCoupler(const CouplingSettings& settings, DemSolver<ExecSpace>& dem)
+    : settings_(settings),
+      dem_(dem),
+      gas_(settings.gas),
+      coupling_(settings.gas.grid, settings.gas.density, settings.gas.viscosity, settings.drag_law, dem.shapes(),
+                dem.particles().size()),
+      force_("cfd_dem.particle_fluid_force", dem.particles().size()) {
+  if (settings.dem_steps_per_gas_step < 1) throw std::invalid_argument("CfdDemCoupler: dem_steps_per_gas_step < 1");
+}
+
+template <class ExecSpace>
+void CfdDemCoupler<ExecSpace>::start() {
+  coupling_.locate(dem_.particles());
+  gas_.initialize(coupling_.porosity());
+  couple();
+}
+
+template <class ExecSpace>
+void CfdDemCoupler<ExecSpace>::couple() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& particles = dem_.particles();
+  coupling_.locate(particles);
+  coupling_.exchange_coefficients(particles, gas_);
+  const GasStepReport report = gas_.step(coupling_.porosity(), coupling_.solid_fraction(), coupling_.drag_coefficient(), coupling_.drag_source());
+  coupling_.particle_forces(particles, gas_, force_);
+  hand_force_to_dem();
+  Kokkos::fence();
+  gas_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  last_ = measure();
+  last_.step = report;
+}
+
+// The DEM's stored force already holds the previous external force: swap it for the new one, so
+// the next half-kick and every later evaluation use the same force.
+template <class ExecSpace>
+void CfdDemCoupler<ExecSpace>::hand_force_to_dem() {
+  const auto external = dem_.external_force();
+  const auto total = dem_.particles().force;
+  const auto fresh = force_;
+  Kokkos::parallel_for(
+      "cfd_dem::hand_force_to_dem", Kokkos::RangePolicy<ExecSpace>(0, dem_.particles().size()),
+      KOKKOS_LAMBDA(const int i) {
+        for (int d = 0; d < 3; ++d) {
+          total(i, d) += fresh(i, d) - external(i, d);
+          external(i, d) = fresh(i, d);
+        }
+      });
+}
+
+template <class ExecSpace>
+CouplingMeasurement CfdDemCoupler<ExecSpace>::measure() const {
+  CouplingMeasurement m;
+  const GasGrid& g = gas_.grid();
+  const GasParameters& gp = gas_.parameters();
+  // Pressure at a height: layer means joined linearly, and the fixed p = 0 at the open top. The
+  // distributor's pressure is the bottom layer's: the first pressure node, where the discrete
+  // momentum balance of the gas begins (below it the floor's fixed inflow has no momentum
+  // equation; extrapolating to z = 0 would add half a cell of bed gradient no force balances).
+  std::vector<double> layer(g.nz);
+  for (int k = 0; k < g.nz; ++k) layer[k] = gas_.layer_mean_pressure(k);
+  auto pressure_at = [&](double z) {
+    const double t = (z - g.lo.z) / g.h.z - 0.5;  // in layer-centre units
+    if (t <= 0) return layer[0];
+    if (t >= g.nz - 1) {
+      const double s = (t - (g.nz - 1)) / 0.5;  // 0 at the last centre, 1 at the top
+      return layer[g.nz - 1] * (1 - std::fmin(s, 1.0));
+    }
+    const int k = static_cast<int>(t);
+    const double w = t - k;
+    return layer[k] * (1 - w) + layer[k + 1] * w;
+  };
+  const double z_distributor = g.lo.z + 0.5 * g.h.z;
+  const double z_probe = std::fmax(settings_.probe_height, z_distributor);
+  m.pressure_drop = layer[0] - pressure_at(z_probe);
+  m.pressure_drop_dynamic = m.pressure_drop - gp.density * (-gp.gravity.z) * (z_probe - z_distributor);
+  const CouplingTotals t = coupling_.totals(gas_);
+  m.gas_force_z = t.on_particles.z;
+  m.drag_force_z = t.drag.z;
+  const double scale = norm(t.on_particles);
+  m.momentum_imbalance = scale > 0 ? norm(t.on_particles + t.on_gas) / scale : 0.0;
+  m.superficial_velocity_top = gas_.layer_superficial_velocity(g.nz);
+
+  const auto x = dem_.particles().position;
+  const auto shape = dem_.particles().shape;
+  const auto table = dem_.shapes().device;
+  const double floor = g.lo.z;
+  const int n = dem_.particles().size();
+  const double volume = deterministic_sum<ExecSpace>("cfd_dem::particle_volume", n,
+                                                     KOKKOS_LAMBDA(const int i) { return table(shape(i)).volume; });
+  const double moment = deterministic_sum<ExecSpace>(
+      "cfd_dem::volume_height", n, KOKKOS_LAMBDA(const int i) { return table(shape(i)).volume * (x(i, 2) - floor); });
+  m.bed_height = volume > 0 ? 2 * moment / volume : 0.0;
+  const double area = g.nx * g.h.x * g.ny * g.h.y;
+  m.bed_porosity = m.bed_height > 0 ? 1 - volume / (area * m.bed_height) : 1.0;
+  m.step = last_.step;
+  return m;
+}
+
+template <class ExecSpace>
+CouplingHostState CfdDemCoupler<ExecSpace>::export_state() const {
+  CouplingHostState s;
+  s.gas_steps = gas_.steps();
+  s.gas_time = gas_.time();
+  s.porosity = to_host(gas_.porosity());
+  s.previous_porosity = to_host(gas_.previous_porosity());
+  s.pressure = to_host(gas_.pressure());
+  s.velocity_x = to_host(gas_.face_velocity(0));
+  s.velocity_y = to_host(gas_.face_velocity(1));
+  s.velocity_z = to_host(gas_.face_velocity(2));
+  s.external_force = to_host(dem_.external_force());
+  s.last = last_;
+  return s;
+}
+
+template <class ExecSpace>
+void CfdDemCoupler<ExecSpace>::restore(const CouplingHostState& s) {
+  from_host(gas_.porosity(), s.porosity, "gas_porosity");
+  from_host(gas_.previous_porosity(), s.previous_porosity, "gas_previous_porosity");
+  from_host(gas_.pressure(), s.pressure, "gas_pressure");
+  from_host(gas_.face_velocity(0), s.velocity_x, "gas_velocity_x");
+  from_host(gas_.face_velocity(1), s.velocity_y, "gas_velocity_y");
+  from_host(gas_.face_velocity(2), s.velocity_z, "gas_velocity_z");
+  from_host(dem_.external_force(), s.external_force, "particle_fluid_force");
+  gas_.set_state(s.gas_time, s.gas_steps, true);
+  last_ = s.last;
+}
+
+#define FLUIDIZE_INSTANTIATE(Space) template class CfdDemCoupler<Space>;
+FLUIDIZE_FOR_EACH_BACKEND(FLUIDIZE_INSTANTIATE)
+#undef FLUIDIZE_INSTANTIATE
+
+}  // namespace fluidize
