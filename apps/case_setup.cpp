@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "io/case_file.hpp"
@@ -10,21 +11,82 @@ namespace fluidize {
 
 namespace {
 
-// h_min = 1 nm (the seed); h_max where the force between two spheres of the lightest particle's
-// size falls to 1 % of that particle's weight, and never beyond 100 h_min in weightlessness.
-VanDerWaals cohesion_for(const CaseConfig& c, const std::vector<Shape>& shapes) {
+// The cut-offs of the cohesion section: h_min as given (1 nm, the seed's, by default); h_max as
+// given, or where the force between two spheres of the lightest particle's size falls to
+// cutoff_weight_fraction of that particle's weight (never beyond 100 h_min in weightlessness). A
+// derived h_max is held to the same bound as a given one: a tenth of the thinnest semi-axis.
+VanDerWaals cohesion_for(const CaseConfig& c, const std::vector<Shape>& shapes, const std::string& source) {
   VanDerWaals vdw;
   vdw.hamaker = c.material.hamaker_constant;
-  vdw.h_min = 1e-9;
+  vdw.h_min = c.cohesion.h_min;
   if (vdw.hamaker <= 0) return vdw;
+  if (c.cohesion.h_max) {
+    vdw.h_max = *c.cohesion.h_max;
+    return vdw;
+  }
   const Shape* lightest = &shapes.front();
-  for (const Shape& s : shapes)
+  double thinnest = std::numeric_limits<double>::infinity();
+  for (const Shape& s : shapes) {
     if (s.mass < lightest->mass) lightest = &s;
+    thinnest = std::min({thinnest, s.semi_axes.x, s.semi_axes.y, s.semi_axes.z});
+  }
   const double weight = lightest->mass * norm(c.gravity);
-  vdw.h_max = weight > 0 ? default_vdw_cutoff(vdw.hamaker, 0.5 * lightest->equivalent_diameter, weight, 0.01, vdw.h_min)
+  vdw.h_max = weight > 0 ? default_vdw_cutoff(vdw.hamaker, 0.5 * lightest->equivalent_diameter, weight,
+                                              c.cohesion.cutoff_weight_fraction, vdw.h_min)
                          : 100 * vdw.h_min;
   vdw.h_max = std::max(vdw.h_max, 2 * vdw.h_min);
+  if (vdw.h_max > 0.1 * thinnest) {
+    std::ostringstream os;
+    os << source << ": cohesion.cutoff_weight_fraction: derives h_max = " << vdw.h_max
+       << " m, above 0.1 x the smallest particle semi-axis (" << 0.1 * thinnest
+       << " m) where the van der Waals law holds; use a larger fraction or give cohesion.h_max";
+    throw CaseFileError(os.str());
+  }
   return vdw;
+}
+
+// The gas grid over the box, and the gas step K dt checked against the explicit terms' limits:
+// viscosity nu dt sum(2/h^2) <= 1/2 and advection U/eps dt / h <= 1/2 with eps = 0.3 (a dense
+// bed's interstitial speed); the drag is implicit and sets no limit.
+std::optional<CouplingSettings> coupling_for(const CaseConfig& c, const DemParameters& p, const std::string& source) {
+  if (!c.gas.enabled) return std::nullopt;
+  const GasConfig& g = c.gas;
+  CouplingSettings s;
+  GasGrid& grid = s.gas.grid;
+  grid.lo = p.box.lo;
+  grid.nx = g.cells_x;
+  grid.ny = g.cells_y;
+  grid.nz = g.cells_z;
+  grid.h = {c.domain.width / g.cells_x, c.domain.thickness / g.cells_y, c.domain.height / g.cells_z};
+  grid.periodic_y = c.domain.periodic_y;
+  s.gas.density = g.density;
+  s.gas.viscosity = g.viscosity;
+  s.gas.superficial_velocity = g.superficial_velocity;
+  s.gas.gravity = c.gravity;
+  s.gas.cg_tolerance = g.pressure_tolerance;
+  s.dem_steps_per_gas_step = g.dem_steps_per_gas_step;
+  s.gas.dt = g.dem_steps_per_gas_step * p.dt;
+  s.drag_law = g.drag_law == "di_felice"      ? DragLaw::di_felice
+               : g.drag_law == "ergun_wen_yu" ? DragLaw::ergun_wen_yu
+                                              : DragLaw::hoelzer_sommerfeld;
+  s.probe_height = g.probe_height > 0 ? g.probe_height : 0.9 * c.domain.height;
+  const double nu = g.viscosity / g.density;
+  double inverse_h2 = 1 / (grid.h.x * grid.h.x) + 1 / (grid.h.z * grid.h.z);
+  if (grid.ny > 1) inverse_h2 += 1 / (grid.h.y * grid.h.y);
+  const double viscous_limit = 0.25 / (nu * inverse_h2);
+  const double h_min = std::min(grid.h.x, grid.h.z);
+  const double advective_limit = g.superficial_velocity > 0 ? 0.5 * h_min * 0.3 / g.superficial_velocity
+                                                            : std::numeric_limits<double>::infinity();
+  const double limit = std::min(viscous_limit, advective_limit);
+  if (s.gas.dt > limit) {
+    std::ostringstream os;
+    os << source << ": gas.dem_steps_per_gas_step: the gas step " << g.dem_steps_per_gas_step << " x dt = " << s.gas.dt
+       << " s exceeds the stable bound " << limit << " s (viscous " << viscous_limit << " s, advective "
+       << advective_limit << " s at U / 0.3); use at most " << std::max(1LL, static_cast<long long>(limit / p.dt))
+       << " DEM steps per gas step";
+    throw CaseFileError(os.str());
+  }
+  return s;
 }
 
 }  // namespace
@@ -49,7 +111,8 @@ PreparedCase prepare_case(const CaseConfig& c, const std::string& source) {
   p.material = c.material;
   p.gravity = c.gravity;
   p.skin = c.neighbor.skin * d_max;
-  p.vdw = cohesion_for(c, pc.shapes);
+  p.vdw = cohesion_for(c, pc.shapes, source);
+  p.wall_cohesion = c.cohesion.walls;
 
   InsertionRequest req;
   req.shapes = pc.shapes;
@@ -79,6 +142,7 @@ PreparedCase prepare_case(const CaseConfig& c, const std::string& source) {
   } else {
     p.dt = c.time.safety_factor * pc.bounds.critical_time;
   }
+  pc.coupling = coupling_for(c, p, source);
   return pc;
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 // From a validated case to a ready solver: shapes, box, time step, inserted particles.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/particles.hpp"
 #include "core/time_step.hpp"
+#include "fluid/cfd_dem_coupler.hpp"
 #include "io/case_config.hpp"
 #include "kernels/dem_solver.hpp"
 #include "kernels/particle_insertion.hpp"
@@ -18,10 +20,12 @@ struct PreparedCase {
   TimeStepBounds bounds;
   InsertionResult insertion;
   int total_particles = 0;
+  std::optional<CouplingSettings> coupling;  // set when the case has a gas section
 };
 
 // Inserts the particles and fixes the time step. A user's dt above the safe bound is a
-// CaseFileError naming time.dt and the bound; insertion failures name the setting to change.
+// CaseFileError naming time.dt and the bound; insertion failures name the setting to change; a
+// gas step above the stable bound names gas.dem_steps_per_gas_step.
 PreparedCase prepare_case(const CaseConfig& config, const std::string& source_name);
 
 template <class MemorySpace>

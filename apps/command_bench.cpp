@@ -42,6 +42,14 @@ CaseConfig bench_case(const BenchOptions& o, double alpha) {
   c.insertion.region_bottom = 2 * d;
   c.insertion.region_top = std::min(c.insertion.region_bottom + volume / (0.28 * 60 * d * 6 * d), 470 * d);
   c.insertion.max_attempts_per_particle = 20000;
+  if (o.gas_velocity > 0) {  // the seed's gas grid: 20 x 160 cells of 3 d_p, one across the thickness
+    c.gas.enabled = true;
+    c.gas.cells_x = 20;
+    c.gas.cells_y = 1;
+    c.gas.cells_z = 160;
+    c.gas.superficial_velocity = o.gas_velocity;
+    c.gas.dem_steps_per_gas_step = o.dem_steps_per_gas_step;
+  }
   return c;
 }
 
@@ -51,8 +59,14 @@ int run_bench(const BenchOptions& o) {
   namespace fs = std::filesystem;
   fs::create_directories(o.bed_dir);
   const int threads = Space().concurrency();
-  std::printf("| alpha | particles | threads | contacts/particle | candidate pairs | particle-steps/s | broad | narrow | forces | integrate |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  const bool gas = o.gas_velocity > 0;
+  if (gas) {
+    std::printf("| alpha | particles | threads | U [m/s] | DEM steps per gas step | coupled DEM steps/s | particle-steps/s | gas + coupling share | DEM share |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  } else {
+    std::printf("| alpha | particles | threads | contacts/particle | candidate pairs | particle-steps/s | broad | narrow | forces | integrate |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  }
   for (double alpha : o.alphas) {
     const CaseConfig config = bench_case(o, alpha);
     PreparedCase pc;
@@ -80,6 +94,32 @@ int run_bench(const BenchOptions& o) {
           std::fprintf(stderr, "bench: alpha %g step %lld/%lld, %.0f s\n", alpha, s, steps, t.seconds());
       }
       write_checkpoint(bed.string(), to_checkpoint(solver.export_state()));
+    }
+    if (gas) {
+      // Coupled steps on the settled bed: the gas comes on, a warm-up of a few gas steps, then
+      // the measured steps with the time split between the DEM and the gas with its coupling.
+      CfdDemCoupler<Space> coupler(*pc.coupling, solver);
+      coupler.start();
+      const int k = o.dem_steps_per_gas_step;
+      for (int s = 1; s <= 5 * k; ++s) {
+        solver.step();
+        if (coupler.due(s)) coupler.couple();
+      }
+      const double gas_before = coupler.gas_seconds();
+      Kokkos::fence();
+      Kokkos::Timer timer;
+      for (int s = 5 * k + 1; s <= 5 * k + o.steps; ++s) {
+        solver.step();
+        if (coupler.due(s)) coupler.couple();
+      }
+      Kokkos::fence();
+      const double wall = timer.seconds();
+      const double gas_share = (coupler.gas_seconds() - gas_before) / wall;
+      const int n = solver.particles().size();
+      std::printf("| %g | %d | %d | %g | %d | %.4g | %.3g M | %.0f %% | %.0f %% |\n", alpha, n, threads, o.gas_velocity, k,
+                  o.steps / wall, double(n) * o.steps / wall / 1e6, 100 * gas_share, 100 * (1 - gas_share));
+      std::fflush(stdout);
+      continue;
     }
     // Warm up (first-touch, list build), then measure.
     for (int s = 0; s < 50; ++s) solver.step();

@@ -36,6 +36,19 @@ void register_commands(CLI::App& app, Commands& commands) {
       ->check(CLI::Range(1, 10000000))
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   commands.bench->add_option("--bed-dir", b.bed_dir, "Where poured beds are cached");
+  commands.bench->add_option("--gas-velocity", b.gas_velocity,
+                             "Superficial gas velocity [m/s]: > 0 measures coupled CFD-DEM steps (seed grid 20 x 160)")
+      ->check(CLI::Range(0.0, 100.0));
+  commands.bench->add_option("--dem-steps-per-gas-step", b.dem_steps_per_gas_step, "DEM steps per gas step")
+      ->check(CLI::Range(1, 10000));
+
+  commands.vdw = app.add_subcommand("vdw", "The seed's cohesion figures (Fig. 1c, Fig. 7) as CSV and plots");
+  VdwOptions& w = commands.vdw_options;
+  commands.vdw->add_option("-o,--output", w.output_dir, "Output directory")->required();
+  commands.vdw->add_option("--hamaker", w.hamaker, "Hamaker constant [J]")->check(CLI::Range(1e-25, 1e-18));
+  commands.vdw->add_option("--potential-diameter", w.potential_diameter, "d_p of the Fig. 1c potential [m]")
+      ->check(CLI::Range(1e-6, 1e-1));
+  commands.vdw->add_flag("--no-plot", w.no_plot, "Write the CSV files only");
 }
 
 bool is_subcommand(const CLI::App& app, const std::string& name) {
@@ -55,6 +68,7 @@ int run_selected(CLI::App& app, Commands& commands) {
     if (commands.demo->parsed()) return run_demo(commands.demo_options);
     if (commands.run->parsed()) return run_case(commands.run_options);
     if (commands.bench->parsed()) return run_bench(commands.bench_options);
+    if (commands.vdw->parsed()) return run_vdw(commands.vdw_options);
   } catch (const std::exception& e) {
     std::cerr << "fluidize: error: " << e.what() << "\n";
     return exit_failure;

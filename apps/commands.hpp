@@ -21,6 +21,15 @@ struct BenchOptions {
   double settle_time = 0.25;
   int steps = 1000;
   std::string bed_dir = "bench-beds";
+  double gas_velocity = 0;          // > 0: coupled CFD-DEM steps on the seed's gas grid
+  int dem_steps_per_gas_step = 50;
+};
+
+struct VdwOptions {
+  std::string output_dir;
+  double hamaker = 2.1e-21;          // [J], the seed's default
+  double potential_diameter = 50e-6; // d_p of the Fig. 1c potential [m]
+  bool no_plot = false;
 };
 
 struct Commands {
@@ -31,6 +40,8 @@ struct Commands {
   RunOptions run_options;
   CLI::App* bench = nullptr;
   BenchOptions bench_options;
+  CLI::App* vdw = nullptr;
+  VdwOptions vdw_options;
 };
 
 void register_commands(CLI::App& app, Commands& commands);
@@ -44,5 +55,6 @@ int run_selected(CLI::App& app, Commands& commands);
 int run_info();
 int run_demo(const DemoOptions& options);
 int run_bench(const BenchOptions& options);
+int run_vdw(const VdwOptions& options);
 
 }  // namespace fluidize::cli

@@ -13,6 +13,7 @@
 
 #include "apps/case_setup.hpp"
 #include "apps/dem_checkpoint.hpp"
+#include "apps/gas_state_io.hpp"
 #include "apps/progress_line.hpp"
 #include "core/runtime_info.hpp"
 #include "io/case_file.hpp"
@@ -31,11 +32,57 @@ extern "C" void on_stop_signal(int sig) { stop_signal = sig; }
 
 using Space = Kokkos::DefaultExecutionSpace;
 using Solver = DemSolver<Space>;
+using Coupler = CfdDemCoupler<Space>;
 
-const std::vector<std::string> timeseries_columns = {
+const std::vector<std::string> dem_columns = {
     "time",           "step",           "kinetic_energy", "kinetic_energy_per_weight", "max_speed",
     "contacts",       "wall_contacts",  "mean_coordination", "max_overlap_ratio",       "outside_domain",
     "pair_list_builds", "iteration_cap_hits", "deep_overlaps", "cohesive_pairs"};
+
+// With a gas section: the latest gas step's measurements (zeros before the gas starts).
+const std::vector<std::string> gas_columns = {
+    "gas_active",     "superficial_velocity", "pressure_drop", "pressure_drop_dynamic", "gas_force_z",
+    "drag_force_z",   "bed_height",           "bed_porosity",  "continuity_residual",   "pressure_iterations",
+    "max_cfl",        "momentum_imbalance"};
+
+std::vector<std::string> timeseries_columns(bool gas) {
+  std::vector<std::string> c = dem_columns;
+  if (gas) c.insert(c.end(), gas_columns.begin(), gas_columns.end());
+  return c;
+}
+
+std::vector<double> gas_row(bool active, double U, const CouplingMeasurement& m) {
+  if (!active) return std::vector<double>(gas_columns.size(), 0.0);
+  return {1.0,
+          U,
+          m.pressure_drop,
+          m.pressure_drop_dynamic,
+          m.gas_force_z,
+          m.drag_force_z,
+          m.bed_height,
+          m.bed_porosity,
+          m.step.continuity_residual,
+          double(m.step.cg_iterations),
+          m.step.max_cfl,
+          m.momentum_imbalance};
+}
+
+// A gas step that did not converge or outran its stability bound stops the run like a DEM guard.
+std::string gas_guard_failure(const CouplingMeasurement& m) {
+  std::ostringstream os;
+  if (!std::isfinite(m.pressure_drop) || !std::isfinite(m.gas_force_z))
+    os << "the gas state became non-finite";
+  else if (!m.step.cg_converged)
+    os << "the pressure solve did not converge (relative residual " << m.step.cg_relative_residual << " after "
+       << m.step.cg_iterations << " iterations; gas.pressure_tolerance)";
+  else if (!(m.step.max_cfl <= 1))
+    os << "the gas CFL number reached " << m.step.max_cfl << " (> 1)";
+  else
+    return "";
+  os << ". Likely cause: the gas step is too long for the flow (lower gas.dem_steps_per_gas_step) or the "
+        "superficial velocity blows the bed out of the domain.";
+  return os.str();
+}
 
 // Cadences in steps, derived from the case and dt alone, so a restart resumes them exactly.
 struct Cadence {
@@ -79,6 +126,42 @@ std::string describe_guard_failure(const DemDiagnostics& d, const Solver& solver
   return os.str();
 }
 
+// The gas phase in summary.json: settings, the last gas step, and the pressure drop averaged over
+// the second half of the gas phase against the bed's buoyant weight per unit area.
+JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const Coupler& coupler, const GasPhaseRecord& r) {
+  JsonObject g;
+  const GasGrid& grid = coupler.gas().grid();
+  g.set("superficial_velocity_m_s", c.gas.superficial_velocity).set("drag_law", c.gas.drag_law)
+      .set("cells", std::vector<double>{double(grid.nx), double(grid.ny), double(grid.nz)})
+      .set("gas_dt_s", coupler.gas().parameters().dt).set("dem_steps_per_gas_step", c.gas.dem_steps_per_gas_step)
+      .set("probe_height_m", coupler.settings().probe_height).set("started", r.active)
+      .set("start_time_s", r.start_time).set("gas_steps", coupler.gas().steps());
+  double buoyant_weight = 0;
+  for (std::size_t k = 0; k < pc.shapes.size(); ++k)
+    buoyant_weight += pc.counts[k] * (pc.shapes[k].mass - c.gas.density * pc.shapes[k].volume) * norm(c.gravity);
+  const double area = c.domain.width * c.domain.thickness;
+  g.set("bed_buoyant_weight_per_area_Pa", buoyant_weight / area);
+  if (r.active && !r.sample_time.empty()) {
+    const double t_half = 0.5 * (r.start_time + r.sample_time.back());
+    double sum = 0;
+    int count = 0;
+    for (std::size_t k = 0; k < r.sample_time.size(); ++k)
+      if (r.sample_time[k] >= t_half) {
+        sum += r.sample_pressure_drop[k];
+        ++count;
+      }
+    const double mean = count ? sum / count : 0.0;
+    const CouplingMeasurement& m = coupler.last();
+    g.set("mean_pressure_drop_dynamic_Pa", mean).set("averaged_from_s", t_half)
+        .set("pressure_drop_over_bed_weight", buoyant_weight > 0 ? mean * area / buoyant_weight : 0.0)
+        .set("last_pressure_drop_Pa", m.pressure_drop).set("last_gas_force_z_N", m.gas_force_z)
+        .set("bed_height_m", m.bed_height).set("bed_porosity", m.bed_porosity)
+        .set("continuity_residual_per_s", m.step.continuity_residual)
+        .set("momentum_imbalance", m.momentum_imbalance);
+  }
+  return g;
+}
+
 bool guard_fired(const DemDiagnostics& d, const CaseConfig& c) {
   return d.first_non_finite >= 0 || d.max_overlap_ratio > c.guard.max_overlap_fraction;
 }
@@ -109,6 +192,16 @@ int run_case(const RunOptions& opt) {
   }
 
   Solver solver(pc.params, pc.shapes, upload_particles<Space::memory_space>(pc.insertion));
+  std::optional<Coupler> coupler;
+  GasPhaseRecord gas_record;
+  try {
+    if (pc.coupling) coupler.emplace(*pc.coupling, solver);
+  } catch (const std::exception& e) {
+    std::cerr << "fluidize: " << opt.case_path << ": gas: " << e.what() << "\n";
+    return 2;
+  }
+  const bool with_gas = coupler.has_value();
+  const auto columns = timeseries_columns(with_gas);
   const double dt = pc.params.dt;
   Cadence cad;
   cad.check = std::max(1LL, steps_for(config.settle.check_interval, dt));
@@ -136,14 +229,22 @@ int run_case(const RunOptions& opt) {
                   << "(its sha256 differs from " << opt.case_path << "'s); restart with the same case\n";
         return 2;
       }
+      if (with_gas) {
+        CouplingHostState gas_state;
+        if (read_gas_state(ck, gas_state, gas_record)) coupler->restore(gas_state);
+      }
       solver.restart_from(from_checkpoint(ck));
-      series.emplace(TimeseriesWriter::resume((out / "timeseries.csv").string(), timeseries_columns, solver.time()));
+      series.emplace(TimeseriesWriter::resume((out / "timeseries.csv").string(), columns, solver.time()));
       snapshots.emplace(SnapshotWriter::resume(out.string(), solver.time()));
       std::cerr << "fluidize: restarted from " << opt.restart_path << " at step " << solver.step_count()
                 << " (t = " << solver.time() << " s)\n";
     } else {
+      if (with_gas && config.gas.start == "immediately") {
+        coupler->start();
+        gas_record.active = true;
+      }
       solver.initialize();
-      series.emplace((out / "timeseries.csv").string(), timeseries_columns);
+      series.emplace((out / "timeseries.csv").string(), columns);
       snapshots.emplace(out.string());
     }
   } catch (const std::exception& e) {
@@ -153,12 +254,23 @@ int run_case(const RunOptions& opt) {
 
   auto write_checkpoint_now = [&](const std::string& path) {
     Checkpoint ck = to_checkpoint(solver.export_state());
+    if (with_gas) add_gas_state(ck, coupler->export_state(), gas_record);
     ck.text_attributes["case_sha256"] = case_hash;
     ck.text_attributes["fluidize_version"] = query_runtime_info().fluidize_version;
     write_checkpoint(path, ck);
   };
   auto write_snapshot_now = [&]() {
-    snapshots->write(make_snapshot(solver.export_state(), pc.shapes, host_coordination(solver)));
+    ParticleSnapshot snap = make_snapshot(solver.export_state(), pc.shapes, host_coordination(solver));
+    if (with_gas && gas_record.active) snap.gas = gas_snapshot(*coupler);
+    snapshots->write(snap);
+  };
+  const double U = with_gas ? config.gas.superficial_velocity : 0.0;
+  auto row = [&](std::vector<double> values) {
+    if (with_gas) {
+      const auto g = gas_row(gas_record.active, U, coupler->last());
+      values.insert(values.end(), g.begin(), g.end());
+    }
+    series->write_row(values);
   };
 
   std::signal(SIGINT, on_stop_signal);
@@ -170,10 +282,9 @@ int run_case(const RunOptions& opt) {
   std::string status = "end_time_reached";
   DemDiagnostics diag = solver.diagnostics();
   if (first_step == 0) {
-    series->write_row({0, 0, diag.kinetic_energy, diag.kinetic_energy / weight_scale, diag.max_speed,
-                       double(diag.contacts), double(diag.wall_contacts), 0.0, diag.max_overlap_ratio,
-                       double(diag.outside_domain), double(solver.list_builds()), 0.0, 0.0,
-                       double(diag.cohesive_pairs)});
+    row({0, 0, diag.kinetic_energy, diag.kinetic_energy / weight_scale, diag.max_speed, double(diag.contacts),
+         double(diag.wall_contacts), 0.0, diag.max_overlap_ratio, double(diag.outside_domain),
+         double(solver.list_builds()), 0.0, 0.0, double(diag.cohesive_pairs)});
     write_snapshot_now();
   }
   int last_outside = diag.outside_domain;
@@ -183,15 +294,31 @@ int run_case(const RunOptions& opt) {
     while (solver.step_count() < cad.end) {
       solver.step();
       const long long step = solver.step_count();
-      const bool check_now = step % cad.check == 0 || step == cad.end;
+      bool gas_step = false;
+      if (gas_record.active && coupler->due(step - gas_record.start_step)) {
+        coupler->couple();
+        gas_step = true;
+        gas_record.sample_time.push_back(solver.time());
+        gas_record.sample_pressure_drop.push_back(coupler->last().pressure_drop_dynamic);
+        const std::string failure = gas_guard_failure(coupler->last());
+        if (!failure.empty()) {
+          const std::string path = (out / "failure_checkpoint.h5").string();
+          write_checkpoint_now(path);
+          std::cerr << "fluidize: run stopped at step " << step << " (t = " << solver.time() << " s): " << failure
+                    << " The state was written to " << path << " for inspection.\n";
+          status = "failed";
+          exit_status = 1;
+          break;
+        }
+      }
+      const bool check_now = step % cad.check == 0 || step == cad.end || gas_step;
       if (check_now) {
         diag = solver.diagnostics();
         const double ke_per_weight = diag.kinetic_energy / weight_scale;
-        series->write_row({solver.time(), double(step), diag.kinetic_energy, ke_per_weight, diag.max_speed,
-                           double(diag.contacts), double(diag.wall_contacts), n ? 2.0 * diag.contacts / n : 0.0,
-                           diag.max_overlap_ratio, double(diag.outside_domain), double(solver.list_builds()),
-                           double(diag.iteration_cap_hits), double(diag.deep_overlaps),
-                           double(diag.cohesive_pairs)});
+        row({solver.time(), double(step), diag.kinetic_energy, ke_per_weight, diag.max_speed, double(diag.contacts),
+             double(diag.wall_contacts), n ? 2.0 * diag.contacts / n : 0.0, diag.max_overlap_ratio,
+             double(diag.outside_domain), double(solver.list_builds()), double(diag.iteration_cap_hits),
+             double(diag.deep_overlaps), double(diag.cohesive_pairs)});
         if (guard_fired(diag, config)) {
           const std::string failure = (out / "failure_checkpoint.h5").string();
           write_checkpoint_now(failure);
@@ -207,10 +334,19 @@ int run_case(const RunOptions& opt) {
           last_outside = diag.outside_domain;
         }
         progress.update(step - first_step, solver.time(), diag, ke_per_weight);
-        if (config.settle.enabled && solver.time() >= config.settle.min_time &&
+        if (config.settle.enabled && !gas_record.active && solver.time() >= config.settle.min_time &&
             ke_per_weight < config.settle.max_kinetic_energy_per_weight && diag.max_speed < settle_speed) {
-          status = "settled";
-          break;
+          if (!with_gas) {
+            status = "settled";
+            break;
+          }
+          // The seed's protocol: the poured bed is at rest, now the gas comes on.
+          coupler->start();
+          gas_record.active = true;
+          gas_record.start_step = step;
+          gas_record.start_time = solver.time();
+          std::cerr << "fluidize: bed settled at t = " << solver.time() << " s; gas on at U = " << U << " m/s\n";
+          write_snapshot_now();
         }
       }
       if (cad.snapshot && step % cad.snapshot == 0) write_snapshot_now();
@@ -250,7 +386,8 @@ int run_case(const RunOptions& opt) {
       .set("impact_speed_m_s", pc.bounds.impact_speed).set("max_dt_s", pc.bounds.max_dt);
   summary.set("time_step", ts);
   JsonObject cj;
-  cj.set("hamaker_J", pc.params.vdw.hamaker).set("h_min_m", pc.params.vdw.h_min).set("h_max_m", pc.params.vdw.h_max);
+  cj.set("hamaker_J", pc.params.vdw.hamaker).set("h_min_m", pc.params.vdw.h_min).set("h_max_m", pc.params.vdw.h_max)
+      .set("walls", pc.params.wall_cohesion);
   summary.set("cohesion", cj);
   JsonObject dj;
   dj.set("kinetic_energy_J", diag.kinetic_energy).set("kinetic_energy_per_weight", diag.kinetic_energy / weight_scale)
@@ -262,7 +399,7 @@ int run_case(const RunOptions& opt) {
   const StepTimers& t = solver.timers();
   JsonObject tj;
   tj.set("broad_phase_s", t.broad_phase).set("narrow_phase_s", t.narrow_phase).set("forces_s", t.forces)
-      .set("integration_s", t.integration);
+      .set("integration_s", t.integration).set("gas_and_coupling_s", with_gas ? coupler->gas_seconds() : 0.0);
   summary.set("timers", tj);
 
   if (exit_status == 0) {
@@ -281,6 +418,7 @@ int run_case(const RunOptions& opt) {
     }
     summary.set("packing", pj);
   }
+  if (with_gas) summary.set("gas", gas_summary(config, pc, *coupler, gas_record));
   JsonObject prov;
   prov.set("fluidize_version", info.fluidize_version).set("git_commit", info.git_commit)
       .set("kokkos_version", info.kokkos_version).set("execution_space", info.default_execution_space)

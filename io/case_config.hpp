@@ -67,6 +67,30 @@ struct GuardConfig {
   double max_overlap_fraction = 0.05;  // largest allowed overlap / d_p before the run stops [-]
 };
 
+// Van der Waals model settings; the Hamaker constant is material.hamaker_constant, and with it 0
+// these are unused. Every pair (and particle-wall) force is zero at and beyond h_max.
+struct CohesionConfig {
+  double h_min = 1e-9;           // lower cut-off: the separation at contact [m]
+  std::optional<double> h_max;   // upper cut-off [m]; unset: where the sphere-sphere force of the
+                                 // lightest particle falls to cutoff_weight_fraction of its weight
+  double cutoff_weight_fraction = 0.01;  // [-], used only when h_max is unset
+  bool walls = true;             // walls attract the particles too
+};
+
+// The gas phase and its coupling (MODEL.md 5-7). Absent: a DEM-only run.
+struct GasConfig {
+  bool enabled = false;             // true when the case has a gas section
+  double density = 1.205;           // rho_f [kg/m^3] (air)
+  double viscosity = 1.8e-5;        // mu_f [Pa s] (air)
+  double superficial_velocity = 0;  // U at the distributor [m/s]
+  int cells_x = 0, cells_y = 1, cells_z = 0;  // grid over width, thickness, height
+  int dem_steps_per_gas_step = 50;  // DEM sub-steps per gas step
+  std::string drag_law = "hoelzer_sommerfeld";  // or di_felice, ergun_wen_yu (spheres)
+  std::string start = "after_settling";         // or "immediately"
+  double probe_height = 0;          // upper plane of the pressure drop [m]; 0: 0.9 x domain.height
+  double pressure_tolerance = 1e-10;  // relative residual of the pressure solve
+};
+
 struct CaseConfig {
   std::string name;
   std::uint64_t seed = 1;
@@ -80,6 +104,8 @@ struct CaseConfig {
   OutputConfig output;
   NeighborConfig neighbor;
   GuardConfig guard;
+  CohesionConfig cohesion;
+  GasConfig gas;
   std::string source_text;  // the file's bytes, for the provenance hash
 };
 

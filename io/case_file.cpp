@@ -454,10 +454,65 @@ OutputConfig read_output(const Section& s) {
   return o;
 }
 
+// The van der Waals cut-offs. h_max is either given or derived from cutoff_weight_fraction (by
+// apps/case_setup.cpp, which knows the particle weights), never both.
+CohesionConfig read_cohesion(const Section& s) {
+  CohesionConfig c;
+  s.read("h_min", c.h_min, positive());
+  if (auto f = s.get("h_max")) c.h_max = f->number(positive());
+  const bool has_fraction = s.read("cutoff_weight_fraction", c.cutoff_weight_fraction, above_up_to(0, 1));
+  s.read("walls", c.walls);
+  if (c.h_max && has_fraction) {
+    s.fail("cutoff_weight_fraction", "give either h_max or cutoff_weight_fraction (which derives h_max), not both");
+  }
+  if (c.h_max && !(*c.h_max > c.h_min)) {
+    s.fail("h_max", "must be above cohesion.h_min = " + format_number(c.h_min) + " m, got " +
+                        format_number(*c.h_max));
+  }
+  return c;
+}
+
+// The gas grid is given as cells: [nx, ny, nz]; each must be a whole number.
+GasConfig read_gas(const Section& s, bool present) {
+  GasConfig g;
+  g.enabled = present;
+  s.read("density", g.density, positive());
+  s.read("viscosity", g.viscosity, positive());
+  s.read("superficial_velocity", g.superficial_velocity, non_negative());
+  if (present) {
+    const Field cells = s.require("cells", "[nx, ny, nz]: cells across width, thickness and height");
+    const Vec3 n = cells.vec3(between(1, 1e6));
+    const auto whole = [&](double v, const char* axis, int least) {
+      if (v != std::floor(v) || v < least)
+        s.fail("cells", std::string("the ") + axis + " count must be a whole number >= " + std::to_string(least) +
+                            ", got " + format_number(v));
+      return static_cast<int>(v);
+    };
+    g.cells_x = whole(n.x, "x (width)", 2);
+    g.cells_y = whole(n.y, "y (thickness)", 1);
+    g.cells_z = whole(n.z, "z (height)", 2);
+  }
+  s.read("dem_steps_per_gas_step", g.dem_steps_per_gas_step, 1, 100000);
+  if (auto f = s.get("drag_law")) {
+    g.drag_law = f->text();
+    if (g.drag_law != "hoelzer_sommerfeld" && g.drag_law != "di_felice" && g.drag_law != "ergun_wen_yu")
+      s.fail("drag_law", "must be hoelzer_sommerfeld, di_felice or ergun_wen_yu, got '" + g.drag_law + "'");
+  }
+  if (auto f = s.get("start")) {
+    g.start = f->text();
+    if (g.start != "after_settling" && g.start != "immediately")
+      s.fail("start", "must be after_settling (the seed's protocol: pour, settle, then gas) or immediately, got '" +
+                          g.start + "'");
+  }
+  s.read("probe_height", g.probe_height, non_negative());
+  s.read("pressure_tolerance", g.pressure_tolerance, strictly_between(0, 1e-3));
+  return g;
+}
+
 CaseConfig read_case(const std::string& source, const YAML::Node& root) {
   const Section top(source, "", root,
                     {"name", "seed", "particles", "material", "domain", "gravity", "insertion", "settle",
-                     "time", "output", "neighbor", "guard"});
+                     "time", "output", "neighbor", "guard", "cohesion", "gas"});
   CaseConfig c;
   if (auto f = top.get("name")) c.name = f->text();
   if (auto f = top.get("seed")) c.seed = f->unsigned_integer();
@@ -477,6 +532,11 @@ CaseConfig read_case(const std::string& source, const YAML::Node& root) {
   top.child("neighbor", {"skin"}).read("skin", c.neighbor.skin, above_up_to(0, 1));
   top.child("guard", {"max_overlap_fraction"})
       .read("max_overlap_fraction", c.guard.max_overlap_fraction, above_up_to(0, 1));
+  c.cohesion =
+      read_cohesion(top.child("cohesion", {"h_min", "h_max", "cutoff_weight_fraction", "walls"}));
+  c.gas = read_gas(top.child("gas", {"density", "viscosity", "superficial_velocity", "cells", "dem_steps_per_gas_step",
+                                     "drag_law", "start", "probe_height", "pressure_tolerance"}),
+                   top.has("gas"));
   return c;
 }
 
@@ -491,6 +551,12 @@ double particle_length(const ParticleKindConfig& k) {
   const Shape s = k.semi_axes ? make_ellipsoid(k.semi_axes->x, k.semi_axes->y, k.semi_axes->z, k.density)
                               : make_spheroid(k.diameter, k.aspect_ratio, k.density);
   return 2 * s.bounding_radius;
+}
+
+double smallest_semi_axis(const ParticleKindConfig& k) {
+  const Shape s = k.semi_axes ? make_ellipsoid(k.semi_axes->x, k.semi_axes->y, k.semi_axes->z, k.density)
+                              : make_spheroid(k.diameter, k.aspect_ratio, k.density);
+  return std::min({s.semi_axes.x, s.semi_axes.y, s.semi_axes.z});
 }
 
 void check_combinations(const std::string& source, const CaseConfig& c) {
@@ -543,6 +609,43 @@ void check_combinations(const std::string& source, const CaseConfig& c) {
       fail_at(source, "insertion.region_top",
               "the insertion region must be at least one particle length (" + len + " m) tall, got " +
                   format_number(in.region_top - in.region_bottom));
+    }
+  }
+
+  // The van der Waals law is the near-contact form, accurate to O(h/a) with a the semi-axis; a
+  // cut-off beyond a tenth of the thinnest semi-axis is outside it (and bloats the pair list).
+  double thinnest = kInf;
+  for (const auto& k : c.particles) thinnest = std::min(thinnest, smallest_semi_axis(k));
+  const double cutoff_limit = 0.1 * thinnest;
+  const auto within_law = [&](const std::string& key, double h) {
+    if (h > cutoff_limit) {
+      fail_at(source, "cohesion." + key,
+              "must be at most 0.1 x the smallest particle semi-axis (0.1 x " + format_number(thinnest) + " = " +
+                  format_number(cutoff_limit) + " m), got " + format_number(h));
+    }
+  };
+  within_law("h_min", c.cohesion.h_min);
+  if (c.cohesion.h_max) within_law("h_max", *c.cohesion.h_max);
+
+  if (c.gas.enabled) {
+    const GasConfig& g = c.gas;
+    const double hx = d.width / g.cells_x, hy = d.thickness / g.cells_y, hz = d.height / g.cells_z;
+    const double narrowest = std::min({hx, g.cells_y > 1 ? hy : hx, hz});
+    if (narrowest < length) {
+      fail_at(source, "gas.cells",
+              "cells of " + format_number(narrowest) + " m are narrower than the longest particle (" + len +
+                  " m); a particle must fit in a cell (the seed uses cells of 3 d_p)");
+    }
+    if (!d.periodic_y && g.cells_y < 2) {
+      fail_at(source, "gas.cells", "needs at least 2 cells across the thickness when domain.periodic_y is false");
+    }
+    if (d.lid) {
+      fail_at(source, "domain.lid", "must be false with a gas section: the gas leaves through the open top");
+    }
+    if (g.probe_height > d.height) {
+      fail_at(source, "gas.probe_height",
+              "must lie inside the domain (at most domain.height = " + format_number(d.height) + " m), got " +
+                  format_number(g.probe_height));
     }
   }
 

@@ -51,6 +51,7 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
   wall_touching_ = View<int*>("wall_touching", n);
   wall_overlap_ratio_ = View<double*>("wall_overlap_ratio", n);
   coordination_ = View<int*>("coordination", n);
+  external_force_ = View<double* [3]>("external_force", n);
   shape_A_ = View<double* [6]>("shape_A", n);
   shape_Q_ = View<double* [6]>("shape_Q", n);
   angular_velocity_ = View<double* [3]>("angular_velocity", n);
@@ -350,10 +351,16 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
   auto shape_A = shape_A_;
   auto shape_Q = shape_Q_;
   auto omega = angular_velocity_;
+  auto external = external_force_;
+  // Wall cohesion: the sphere-plane van der Waals law for every particle within h_max of a wall,
+  // touching or not; it has no history, so it adds nothing to a checkpoint.
+  const VanDerWaals vdw = params_.vdw;
+  const bool wall_cohesion = params_.wall_cohesion && vdw.hamaker > 0 && vdw.h_max > 0;
+  const double wall_range = wall_cohesion ? vdw.h_max : 0.0;
   Kokkos::parallel_for(
       "dem::walls_and_gather", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()), KOKKOS_LAMBDA(const int i) {
         const Shape& s = table(shape(i));
-        Vec3 fi = s.mass * g;
+        Vec3 fi = s.mass * g + load3(external, i);
         Vec3 ti{};
         int contacts = 0;
         // Pair sums in a fixed order: own pairs, then pairs where i is the second member.
@@ -378,7 +385,7 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
         for (int w = 0; w < wall_count; ++w) {
           const Vec3 history{wall_history(i, w, 0), wall_history(i, w, 1), wall_history(i, w, 2)};
           Vec3 updated{};
-          if (walls.active[w] && dot(c - walls.point[w], walls.normal[w]) < s.bounding_radius) {
+          if (walls.active[w] && dot(c - walls.point[w], walls.normal[w]) < s.bounding_radius + wall_range) {
             const WallContact wc = detect_wall_contact(c, frame, walls.point[w], walls.normal[w]);
             if (wc.touching) {
               const Vec3 v_rel = -(load3(v, i) + cross(wi, wc.point));
@@ -389,6 +396,11 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
               ti += cross(wc.point, r.force_i) + r.rolling_torque_i;
               ++touching_walls;
               worst = kx::fmax(worst, wc.overlap / s.equivalent_diameter);
+            }
+            if (wall_cohesion) {
+              const VdwWallResult attraction = van_der_waals_wall(vdw, wc, s.semi_axes);
+              fi += attraction.force;
+              ti += attraction.torque;
             }
           }
           for (int k = 0; k < 3; ++k) wall_history(i, w, k) = updated[k];

@@ -29,6 +29,7 @@ struct DemParameters {
   double dt = 0;
   double skin = 0;  // Verlet skin [m]
   VanDerWaals vdw;  // particle-particle cohesion; hamaker = 0 (default) switches it off
+  bool wall_cohesion = true;  // with vdw on, the flat walls attract too (sphere-plane law, no history)
 };
 
 // What a guard or a measurement needs after a step, reduced on the device.
@@ -96,6 +97,9 @@ class DemSolver {
   void reset_timers() { timers_ = StepTimers{}; }
   int num_candidate_pairs() const { return list_.num_pairs(); }
   View<int*> coordination() const { return coordination_; }
+  // A force per particle [N] (n x 3, zero at start) that every force evaluation adds, e.g. the
+  // particle-fluid force, held fixed over the DEM sub-steps of a gas step. Write into it.
+  View<double* [3]> external_force() const { return external_force_; }
   long long step_count() const { return step_; }
   double time() const { return time_; }
   int list_builds() const { return list_.builds(); }
@@ -140,6 +144,7 @@ class DemSolver {
   View<int*> wall_touching_;
   View<double*> wall_overlap_ratio_;
   View<int*> coordination_;
+  View<double* [3]> external_force_;  // per particle, added to every force evaluation (the gas's)
 
   long long step_ = 0;
   double time_ = 0;

@@ -152,12 +152,12 @@ struct VdwWallResult {
   bool active = false;
 };
 
-// Ellipsoid and flat wall through plane_point with unit normal wall_normal pointing into the
-// domain (VanDerWaals::wall_force_magnitude for the law; the closest point is the support point
-// along -wall_normal, R_wall its Gaussian radius of curvature 1/sqrt(det W)).
-KOKKOS_INLINE_FUNCTION VdwWallResult van_der_waals_wall(const VanDerWaals& law, Vec3 centre, const EllipsoidFrame& e,
-                                                        Vec3 semi_axes, Vec3 plane_point, Vec3 wall_normal) {
-  const WallContact c = detect_wall_contact(centre, e, plane_point, wall_normal);
+// Ellipsoid and flat wall, from the detect_wall_contact result of the particle and the wall
+// (VanDerWaals::wall_force_magnitude for the law; the closest point is the support point along
+// -wall_normal, R_wall its Gaussian radius of curvature 1/sqrt(det W)). The solver's wall loop
+// has that result already.
+KOKKOS_INLINE_FUNCTION VdwWallResult van_der_waals_wall(const VanDerWaals& law, const WallContact& c,
+                                                        Vec3 semi_axes) {
   VdwWallResult out;
   out.gap = -c.overlap;
   const double magnitude = law.wall_force_magnitude(out.gap, c.radius, semi_axes);
@@ -165,6 +165,12 @@ KOKKOS_INLINE_FUNCTION VdwWallResult van_der_waals_wall(const VanDerWaals& law, 
   out.force = magnitude * c.normal;
   out.torque = cross(c.point, out.force);
   return out;
+}
+
+// The same for a wall through plane_point with unit normal wall_normal pointing into the domain.
+KOKKOS_INLINE_FUNCTION VdwWallResult van_der_waals_wall(const VanDerWaals& law, Vec3 centre, const EllipsoidFrame& e,
+                                                        Vec3 semi_axes, Vec3 plane_point, Vec3 wall_normal) {
+  return van_der_waals_wall(law, detect_wall_contact(centre, e, plane_point, wall_normal), semi_axes);
 }
 
 }  // namespace fluidize

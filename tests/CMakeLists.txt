@@ -14,10 +14,12 @@ fluidize_add_test(test_io SOURCES test_io.cpp LIBS fluidize_io Eigen3::Eigen)
 fluidize_add_test(test_dem_physics SOURCES test_dem_physics.cpp LIBS fluidize_dem)
 fluidize_add_test(test_dem_guards SOURCES test_dem_guards.cpp LIBS fluidize_dem)
 fluidize_add_test(test_dem_cohesion SOURCES test_dem_cohesion.cpp LIBS fluidize_dem)
+fluidize_add_test(test_vdw_figures SOURCES test_vdw_figures.cpp ${PROJECT_SOURCE_DIR}/apps/vdw_figures.cpp LIBS fluidize_kernels)
 fluidize_add_test(test_packing_setup SOURCES test_packing_setup.cpp LIBS fluidize_dem)
 fluidize_add_test(test_drag_laws SOURCES test_drag_laws.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_gas_column SOURCES test_gas_column.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_gas_coupling SOURCES test_gas_coupling.cpp LIBS fluidize_fluid)
+fluidize_add_test(test_cfd_dem SOURCES test_cfd_dem.cpp LIBS fluidize_cfd_dem)
 
 add_executable(compare_checkpoints tools/compare_checkpoints.cpp)
 target_link_libraries(compare_checkpoints PRIVATE fluidize_io)
@@ -56,9 +58,41 @@ foreach(mode threads restart)
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_compare.cmake")
   set_tests_properties(cli_run_identical_${mode} PROPERTIES PROCESSORS 2)
 endforeach()
+# The same with van der Waals cohesion between particles and with the walls.
+foreach(mode threads restart)
+  add_test(NAME cli_run_identical_cohesive_${mode}
+           COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize> -DCOMPARE=$<TARGET_FILE:compare_checkpoints>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-cohesive-packing.yaml
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_cohesive_${mode} -DSTEPS=3000 -DMODE=${mode}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_compare.cmake")
+  set_tests_properties(cli_run_identical_cohesive_${mode} PROPERTIES PROCESSORS 2)
+endforeach()
+# The same for a coupled gas-particle run; the restart splits a gas step's DEM sub-steps.
+set(_tiny_gas "${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-gas.yaml")
+foreach(mode threads restart)
+  add_test(NAME cli_gas_run_identical_${mode}
+           COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize> -DCOMPARE=$<TARGET_FILE:compare_checkpoints>
+                   -DCASE=${_tiny_gas} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_gas_${mode} -DSTEPS=3010 -DMODE=${mode}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_compare.cmake")
+  set_tests_properties(cli_gas_run_identical_${mode} PROPERTIES PROCESSORS 2)
+endforeach()
 add_test(NAME cli_run_bad_case COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
          "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-unknown-key.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_bad"
          -DEXPECT_RC=2 "-DEXPECT_TEXT=material.youngs_moduls: unknown key"
+         -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
+add_test(NAME cli_run_bad_cohesion COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
+         "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-cohesion.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_bad_cohesion"
+         -DEXPECT_RC=2 "-DEXPECT_TEXT=cohesion.h_max: must be above cohesion.h_min"
+         -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
+add_test(NAME cli_vdw_tables COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize>
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_vdw -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/vdw_tables.cmake")
+add_test(NAME cli_run_bad_gas_cells COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
+         "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-gas-cells.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_bad_gas"
+         -DEXPECT_RC=2 "-DEXPECT_TEXT=gas.cells: cells of .* narrower than the longest particle"
+         -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
+add_test(NAME cli_run_bad_gas_step COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
+         "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-gas-step.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_bad_gas_step"
+         -DEXPECT_RC=2 "-DEXPECT_TEXT=gas.dem_steps_per_gas_step: the gas step .* exceeds the stable bound"
          -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
 add_test(NAME cli_run_missing_case COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
          "-DARGS=run;no-such-case.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_missing"

@@ -107,6 +107,10 @@ neighbor:
   skin: 0.25
 guard:
   max_overlap_fraction: 0.02
+cohesion:
+  h_min: 2.0e-9
+  h_max: 5.0e-8
+  walls: false
 )";
   const CaseConfig c = parse_case(text, "full.yaml");
   EXPECT_EQ(c.name, "full");
@@ -155,6 +159,10 @@ guard:
   EXPECT_EQ(c.output.progress_interval, 7);
   EXPECT_EQ(c.neighbor.skin, 0.25);
   EXPECT_EQ(c.guard.max_overlap_fraction, 0.02);
+  EXPECT_EQ(c.cohesion.h_min, 2.0e-9);
+  ASSERT_TRUE(c.cohesion.h_max.has_value());
+  EXPECT_EQ(*c.cohesion.h_max, 5.0e-8);
+  EXPECT_FALSE(c.cohesion.walls);
   EXPECT_EQ(c.source_text, text);
 }
 
@@ -196,6 +204,10 @@ TEST(CaseFile, DefaultsFillWhatIsNotGiven) {
   EXPECT_EQ(c.output.progress_interval, d.output.progress_interval);
   EXPECT_EQ(c.neighbor.skin, d.neighbor.skin);
   EXPECT_EQ(c.guard.max_overlap_fraction, d.guard.max_overlap_fraction);
+  EXPECT_EQ(c.cohesion.h_min, 1e-9);  // the seed's
+  EXPECT_FALSE(c.cohesion.h_max.has_value());
+  EXPECT_EQ(c.cohesion.cutoff_weight_fraction, 0.01);
+  EXPECT_TRUE(c.cohesion.walls);
   // aspect_ratio defaults to a sphere when only the diameter is given.
   EXPECT_EQ(parse_case(with("    aspect_ratio: 2\n", ""), "x").particles[0].aspect_ratio, 1.0);
   // An empty section means all of its defaults.
@@ -252,7 +264,7 @@ TEST(CaseFile, UnknownKeysAtEveryLevelSuggestTheClosest) {
   EXPECT_ERROR(
       kMinimal + "source_text: abc\n",
       "case.yaml: source_text: unknown key (known keys: name, seed, particles, material, domain, gravity, "
-      "insertion, settle, time, output, neighbor, guard)");
+      "insertion, settle, time, output, neighbor, guard, cohesion, gas)");
   EXPECT_ERROR(kMinimal + "time:\n  dt: 1e-6\n", "case.yaml: time: duplicate key (first given on line 9)");
 }
 
@@ -359,6 +371,47 @@ TEST(CaseFile, OutOfRangeValuesAreNamed) {
   EXPECT_NO_THROW(parse_case(kMinimal + "neighbor:\n  skin: 1\n", "x"));
 }
 
+// kMinimal's spheroid (d_p = 1 mm, alpha = 2) has r_e = 0.5 mm x 2^(-1/3) = 0.39685 mm: the
+// cut-offs may be at most a tenth of that.
+TEST(CaseFile, CohesionKeysAreChecked) {
+  const auto cohesion = [](const std::string& body) { return kMinimal + "cohesion:\n" + body; };
+  EXPECT_DOUBLE_EQ(parse_case(cohesion("  cutoff_weight_fraction: 0.05\n"), "x").cohesion.cutoff_weight_fraction, 0.05);
+  EXPECT_ERROR(cohesion("  hmax: 1e-7\n"), "case.yaml: cohesion.hmax: unknown key (did you mean 'h_max'?)");
+  EXPECT_ERROR(cohesion("  wall: true\n"), "case.yaml: cohesion.wall: unknown key (did you mean 'walls'?)");
+  EXPECT_ERROR(kMinimal + "cohesion: 1e-9\n", "case.yaml: cohesion: expected a map of keys, got '1e-9'");
+  EXPECT_ERROR(cohesion("  h_min: one\n"), "case.yaml: cohesion.h_min: expected a number, got 'one'");
+  EXPECT_ERROR(cohesion("  walls: 1e-9\n"), "case.yaml: cohesion.walls: expected true or false, got '1e-9'");
+  EXPECT_ERROR(cohesion("  h_min: 0\n"), "case.yaml: cohesion.h_min: must be positive, got 0");
+  EXPECT_ERROR(cohesion("  h_max: -1e-8\n"), "case.yaml: cohesion.h_max: must be positive, got -1e-8");
+  EXPECT_ERROR(cohesion("  h_max: .inf\n"), "case.yaml: cohesion.h_max: must be a finite number, got .inf");
+  EXPECT_ERROR(cohesion("  cutoff_weight_fraction: 0\n"),
+               "case.yaml: cohesion.cutoff_weight_fraction: must be > 0 and <= 1, got 0");
+  EXPECT_ERROR(cohesion("  cutoff_weight_fraction: 1.5\n"),
+               "case.yaml: cohesion.cutoff_weight_fraction: must be > 0 and <= 1, got 1.5");
+  EXPECT_ERROR(cohesion("  h_max: 1e-7\n  cutoff_weight_fraction: 0.01\n"),
+               "case.yaml: cohesion.cutoff_weight_fraction: give either h_max or cutoff_weight_fraction (which "
+               "derives h_max), not both");
+  EXPECT_ERROR(cohesion("  h_max: 1e-9\n"),
+               "case.yaml: cohesion.h_max: must be above cohesion.h_min = 1e-09 m, got 1e-09");
+  EXPECT_ERROR(cohesion("  h_min: 2e-9\n  h_max: 1.5e-9\n"),
+               "case.yaml: cohesion.h_max: must be above cohesion.h_min = 2e-09 m, got 1.5e-09");
+  EXPECT_ERROR(cohesion("  h_max: 4e-5\n"),
+               "case.yaml: cohesion.h_max: must be at most 0.1 x the smallest particle semi-axis (0.1 x "
+               "0.00039685 = 3.9685e-05 m), got 4e-05");
+  EXPECT_ERROR(cohesion("  h_min: 4e-5\n"),
+               "case.yaml: cohesion.h_min: must be at most 0.1 x the smallest particle semi-axis (0.1 x "
+               "0.00039685 = 3.9685e-05 m), got 4e-05");
+  // The thinnest kind sets the bound: an added oblate kind (r_p = 0.5 mm x 0.25^(2/3)) lowers it.
+  EXPECT_ERROR_HAS(with("    aspect_ratio: 2\n", "    aspect_ratio: 2\n  - count: 1\n    diameter: 1e-3\n"
+                                                   "    aspect_ratio: 0.25\n") +
+                       "cohesion:\n  h_max: 3e-5\n",
+                   "cohesion.h_max: must be at most 0.1 x the smallest particle semi-axis (0.1 x 0.000198425");
+  // Edges accepted: h_max just at the bound and just above h_min, a fraction of 1.
+  EXPECT_NO_THROW(parse_case(cohesion("  h_max: 3.9e-5\n"), "x"));
+  EXPECT_NO_THROW(parse_case(cohesion("  h_min: 1e-9\n  h_max: 1.000001e-9\n"), "x"));
+  EXPECT_NO_THROW(parse_case(cohesion("  cutoff_weight_fraction: 1\n  walls: off\n"), "x"));
+}
+
 TEST(CaseFile, MissingRequiredKeysAreNamed) {
   EXPECT_ERROR(with("particles:\n  - count: 100\n    diameter: 1.0e-3\n    aspect_ratio: 2\n", ""),
                "case.yaml: particles: required key missing (a list of particle kinds)");
@@ -463,6 +516,42 @@ TEST(CaseFile, SettlingNeedsGravity) {
       "gravity or set settle.enabled: false)");
   EXPECT_NO_THROW(parse_case(kMinimal + "gravity: [0, 0, 0]\nsettle:\n  enabled: false\n", "x"));
   EXPECT_NO_THROW(parse_case(kMinimal + "gravity: [1e-3, 0, 0]\n", "x"));
+}
+
+TEST(CaseFile, GasSectionIsReadAndChecked) {
+  // kMinimal: 20 x 6 x 200 mm box, prolates (alpha 2, d_p 1 mm) 1.59 mm long.
+  const std::string gas = kMinimal + "gas:\n  cells: [4, 1, 40]\n  superficial_velocity: 0.5\n";
+  const CaseConfig c = parse_case(gas + "  drag_law: ergun_wen_yu\n  start: immediately\n", "x");
+  EXPECT_TRUE(c.gas.enabled);
+  EXPECT_EQ(c.gas.cells_x, 4);
+  EXPECT_EQ(c.gas.cells_y, 1);
+  EXPECT_EQ(c.gas.cells_z, 40);
+  EXPECT_EQ(c.gas.superficial_velocity, 0.5);
+  EXPECT_EQ(c.gas.drag_law, "ergun_wen_yu");
+  EXPECT_EQ(c.gas.start, "immediately");
+  EXPECT_FALSE(parse_case(kMinimal, "x").gas.enabled);
+
+  EXPECT_ERROR(kMinimal + "gas:\n  superficial_velocity: 0.5\n",
+               "case.yaml: gas.cells: required key missing ([nx, ny, nz]: cells across width, thickness and height)");
+  EXPECT_ERROR(kMinimal + "gas:\n  cells: [4.5, 1, 40]\n",
+               "case.yaml: gas.cells: the x (width) count must be a whole number >= 2, got 4.5");
+  EXPECT_ERROR(kMinimal + "gas:\n  cells: [4, 1, 1]\n",
+               "case.yaml: gas.cells: the z (height) count must be a whole number >= 2, got 1");
+  EXPECT_ERROR(kMinimal + "gas:\n  cells: [16, 1, 40]\n",
+               "case.yaml: gas.cells: cells of 0.00125 m are narrower than the longest particle (0.0015874 m); a "
+               "particle must fit in a cell (the seed uses cells of 3 d_p)");
+  EXPECT_ERROR(gas + "  drag_law: stokes\n",
+               "case.yaml: gas.drag_law: must be hoelzer_sommerfeld, di_felice or ergun_wen_yu, got 'stokes'");
+  EXPECT_ERROR(gas + "  start: later\n",
+               "case.yaml: gas.start: must be after_settling (the seed's protocol: pour, settle, then gas) or "
+               "immediately, got 'later'");
+  EXPECT_ERROR(gas + "  probe_height: 0.3\n",
+               "case.yaml: gas.probe_height: must lie inside the domain (at most domain.height = 0.2 m), got 0.3");
+  EXPECT_ERROR(kMinimal + "gas:\n  cells: [4, 1, 40]\n  superficial_velocity: -1\n",
+               "case.yaml: gas.superficial_velocity: must be >= 0, got -1");
+  EXPECT_ERROR(with("  height: 0.2\n", "  height: 0.2\n  lid: true\n", gas),
+               "case.yaml: domain.lid: must be false with a gas section: the gas leaves through the open top");
+  EXPECT_ERROR(gas + "  viscosty: 1e-5\n", "case.yaml: gas.viscosty: unknown key (did you mean 'viscosity'?)");
 }
 
 // Every prefix of a full file either parses or is a CaseFileError: no crash, no other exception.
