@@ -13,6 +13,7 @@
 
 #include "apps/case_setup.hpp"
 #include "apps/dem_checkpoint.hpp"
+#include "apps/gas_run_report.hpp"
 #include "apps/gas_state_io.hpp"
 #include "apps/progress_line.hpp"
 #include "core/runtime_info.hpp"
@@ -34,55 +35,6 @@ using Space = Kokkos::DefaultExecutionSpace;
 using Solver = DemSolver<Space>;
 using Coupler = CfdDemCoupler<Space>;
 
-const std::vector<std::string> dem_columns = {
-    "time",           "step",           "kinetic_energy", "kinetic_energy_per_weight", "max_speed",
-    "contacts",       "wall_contacts",  "mean_coordination", "max_overlap_ratio",       "outside_domain",
-    "pair_list_builds", "iteration_cap_hits", "deep_overlaps", "cohesive_pairs"};
-
-// With a gas section: the latest gas step's measurements (zeros before the gas starts).
-const std::vector<std::string> gas_columns = {
-    "gas_active",     "superficial_velocity", "pressure_drop", "pressure_drop_dynamic", "gas_force_z",
-    "drag_force_z",   "bed_height",           "bed_porosity",  "continuity_residual",   "pressure_iterations",
-    "max_cfl",        "momentum_imbalance"};
-
-std::vector<std::string> timeseries_columns(bool gas) {
-  std::vector<std::string> c = dem_columns;
-  if (gas) c.insert(c.end(), gas_columns.begin(), gas_columns.end());
-  return c;
-}
-
-std::vector<double> gas_row(bool active, double U, const CouplingMeasurement& m) {
-  if (!active) return std::vector<double>(gas_columns.size(), 0.0);
-  return {1.0,
-          U,
-          m.pressure_drop,
-          m.pressure_drop_dynamic,
-          m.gas_force_z,
-          m.drag_force_z,
-          m.bed_height,
-          m.bed_porosity,
-          m.step.continuity_residual,
-          double(m.step.cg_iterations),
-          m.step.max_cfl,
-          m.momentum_imbalance};
-}
-
-// A gas step that did not converge or outran its stability bound stops the run like a DEM guard.
-std::string gas_guard_failure(const CouplingMeasurement& m) {
-  std::ostringstream os;
-  if (!std::isfinite(m.pressure_drop) || !std::isfinite(m.gas_force_z))
-    os << "the gas state became non-finite";
-  else if (!m.step.cg_converged)
-    os << "the pressure solve did not converge (relative residual " << m.step.cg_relative_residual << " after "
-       << m.step.cg_iterations << " iterations; gas.pressure_tolerance)";
-  else if (!(m.step.max_cfl <= 1))
-    os << "the gas CFL number reached " << m.step.max_cfl << " (> 1)";
-  else
-    return "";
-  os << ". Likely cause: the gas step is too long for the flow (lower gas.dem_steps_per_gas_step) or the "
-        "superficial velocity blows the bed out of the domain.";
-  return os.str();
-}
 
 // Cadences in steps, derived from the case and dt alone, so a restart resumes them exactly.
 struct Cadence {
@@ -124,42 +76,6 @@ std::string describe_guard_failure(const DemDiagnostics& d, const Solver& solver
        << "material.youngs_modulus) or the time step is too large (dt = " << pc.params.dt << " s).";
   }
   return os.str();
-}
-
-// The gas phase in summary.json: settings, the last gas step, and the pressure drop averaged over
-// the second half of the gas phase against the bed's buoyant weight per unit area.
-JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const Coupler& coupler, const GasPhaseRecord& r) {
-  JsonObject g;
-  const GasGrid& grid = coupler.gas().grid();
-  g.set("superficial_velocity_m_s", c.gas.superficial_velocity).set("drag_law", c.gas.drag_law)
-      .set("cells", std::vector<double>{double(grid.nx), double(grid.ny), double(grid.nz)})
-      .set("gas_dt_s", coupler.gas().parameters().dt).set("dem_steps_per_gas_step", c.gas.dem_steps_per_gas_step)
-      .set("probe_height_m", coupler.settings().probe_height).set("started", r.active)
-      .set("start_time_s", r.start_time).set("gas_steps", coupler.gas().steps());
-  double buoyant_weight = 0;
-  for (std::size_t k = 0; k < pc.shapes.size(); ++k)
-    buoyant_weight += pc.counts[k] * (pc.shapes[k].mass - c.gas.density * pc.shapes[k].volume) * norm(c.gravity);
-  const double area = c.domain.width * c.domain.thickness;
-  g.set("bed_buoyant_weight_per_area_Pa", buoyant_weight / area);
-  if (r.active && !r.sample_time.empty()) {
-    const double t_half = 0.5 * (r.start_time + r.sample_time.back());
-    double sum = 0;
-    int count = 0;
-    for (std::size_t k = 0; k < r.sample_time.size(); ++k)
-      if (r.sample_time[k] >= t_half) {
-        sum += r.sample_pressure_drop[k];
-        ++count;
-      }
-    const double mean = count ? sum / count : 0.0;
-    const CouplingMeasurement& m = coupler.last();
-    g.set("mean_pressure_drop_dynamic_Pa", mean).set("averaged_from_s", t_half)
-        .set("pressure_drop_over_bed_weight", buoyant_weight > 0 ? mean * area / buoyant_weight : 0.0)
-        .set("last_pressure_drop_Pa", m.pressure_drop).set("last_gas_force_z_N", m.gas_force_z)
-        .set("bed_height_m", m.bed_height).set("bed_porosity", m.bed_porosity)
-        .set("continuity_residual_per_s", m.step.continuity_residual)
-        .set("momentum_imbalance", m.momentum_imbalance);
-  }
-  return g;
 }
 
 bool guard_fired(const DemDiagnostics& d, const CaseConfig& c) {

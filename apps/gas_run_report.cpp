@@ -1,0 +1,106 @@
+#include "apps/gas_run_report.hpp"
+
+#include <Kokkos_Core.hpp>
+#include <cmath>
+#include <sstream>
+
+#include "core/backends.hpp"
+
+namespace fluidize {
+
+namespace {
+
+const std::vector<std::string> dem_columns = {
+    "time",           "step",           "kinetic_energy", "kinetic_energy_per_weight", "max_speed",
+    "contacts",       "wall_contacts",  "mean_coordination", "max_overlap_ratio",       "outside_domain",
+    "pair_list_builds", "iteration_cap_hits", "deep_overlaps", "cohesive_pairs"};
+
+// With a gas section: the latest gas step's measurements (zeros before the gas starts).
+const std::vector<std::string> gas_columns = {
+    "gas_active",     "superficial_velocity", "pressure_drop", "pressure_drop_dynamic", "gas_force_z",
+    "drag_force_z",   "bed_height",           "bed_porosity",  "continuity_residual",   "pressure_iterations",
+    "max_cfl",        "momentum_imbalance"};
+
+}  // namespace
+
+std::vector<std::string> timeseries_columns(bool gas) {
+  std::vector<std::string> c = dem_columns;
+  if (gas) c.insert(c.end(), gas_columns.begin(), gas_columns.end());
+  return c;
+}
+
+std::vector<double> gas_row(bool active, double U, const CouplingMeasurement& m) {
+  if (!active) return std::vector<double>(gas_columns.size(), 0.0);
+  return {1.0,
+          U,
+          m.pressure_drop,
+          m.pressure_drop_dynamic,
+          m.gas_force_z,
+          m.drag_force_z,
+          m.bed_height,
+          m.bed_porosity,
+          m.step.continuity_residual,
+          double(m.step.cg_iterations),
+          m.step.max_cfl,
+          m.momentum_imbalance};
+}
+
+std::string gas_guard_failure(const CouplingMeasurement& m) {
+  std::ostringstream os;
+  if (!std::isfinite(m.pressure_drop) || !std::isfinite(m.gas_force_z))
+    os << "the gas state became non-finite";
+  else if (!m.step.cg_converged)
+    os << "the pressure solve did not converge (relative residual " << m.step.cg_relative_residual << " after "
+       << m.step.cg_iterations << " iterations; gas.pressure_tolerance)";
+  else if (!(m.step.max_cfl <= 1))
+    os << "the gas CFL number reached " << m.step.max_cfl << " (> 1)";
+  else
+    return "";
+  os << ". Likely cause: the gas step is too long for the flow (lower gas.dem_steps_per_gas_step) or the "
+        "superficial velocity blows the bed out of the domain.";
+  return os.str();
+}
+
+template <class ExecSpace>
+JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDemCoupler<ExecSpace>& coupler,
+                       const GasPhaseRecord& r) {
+  JsonObject g;
+  const GasGrid& grid = coupler.gas().grid();
+  g.set("superficial_velocity_m_s", c.gas.superficial_velocity).set("drag_law", c.gas.drag_law)
+      .set("cells", std::vector<double>{double(grid.nx), double(grid.ny), double(grid.nz)})
+      .set("gas_dt_s", coupler.gas().parameters().dt).set("dem_steps_per_gas_step", c.gas.dem_steps_per_gas_step)
+      .set("probe_height_m", coupler.settings().probe_height).set("started", r.active)
+      .set("start_time_s", r.start_time).set("gas_steps", coupler.gas().steps());
+  double buoyant_weight = 0;
+  for (std::size_t k = 0; k < pc.shapes.size(); ++k)
+    buoyant_weight += pc.counts[k] * (pc.shapes[k].mass - c.gas.density * pc.shapes[k].volume) * norm(c.gravity);
+  const double area = c.domain.width * c.domain.thickness;
+  g.set("bed_buoyant_weight_per_area_Pa", buoyant_weight / area);
+  if (r.active && !r.sample_time.empty()) {
+    const double t_half = 0.5 * (r.start_time + r.sample_time.back());
+    double sum = 0;
+    int count = 0;
+    for (std::size_t k = 0; k < r.sample_time.size(); ++k)
+      if (r.sample_time[k] >= t_half) {
+        sum += r.sample_pressure_drop[k];
+        ++count;
+      }
+    const double mean = count ? sum / count : 0.0;
+    const CouplingMeasurement& m = coupler.last();
+    g.set("mean_pressure_drop_dynamic_Pa", mean).set("averaged_from_s", t_half)
+        .set("pressure_drop_over_bed_weight", buoyant_weight > 0 ? mean * area / buoyant_weight : 0.0)
+        .set("last_pressure_drop_Pa", m.pressure_drop).set("last_gas_force_z_N", m.gas_force_z)
+        .set("bed_height_m", m.bed_height).set("bed_porosity", m.bed_porosity)
+        .set("continuity_residual_per_s", m.step.continuity_residual)
+        .set("momentum_imbalance", m.momentum_imbalance);
+  }
+  return g;
+}
+
+#define FLUIDIZE_INSTANTIATE(Space)                                                                   \
+  template JsonObject gas_summary<Space>(const CaseConfig&, const PreparedCase&, const CfdDemCoupler<Space>&, \
+                                         const GasPhaseRecord&);
+FLUIDIZE_FOR_EACH_BACKEND(FLUIDIZE_INSTANTIATE)
+#undef FLUIDIZE_INSTANTIATE
+
+}  // namespace fluidize
