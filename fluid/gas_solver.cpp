@@ -39,6 +39,11 @@ GasSolver<ExecSpace>::GasSolver(const GasParameters& params) : params_(params) {
   z_ = CellView("gas.cg_z", n);
   dir_ = CellView("gas.cg_p", n);
   q_ = CellView("gas.cg_q", n);
+  line_c_ = CellView("gas.line_c", n);
+  stencil_ = Kokkos::View<double* [6], memory_space>("gas.poisson_stencil", n);
+  neighbor_ = Kokkos::View<int* [6], memory_space>("gas.poisson_neighbors", n);
+  build_poisson_neighbors();
+  line_d_ = CellView("gas.line_d", n);
   for (int d = 0; d < 3; ++d) {
     const int nf = g.num_faces(d);
     u_[d] = Kokkos::View<double*, memory_space>("gas.velocity", nf);
@@ -50,6 +55,28 @@ GasSolver<ExecSpace>::GasSolver(const GasParameters& params) : params_(params) {
     drag_face_[d] = Kokkos::View<double*, memory_space>("gas.face_drag_coefficient", nf);
     source_face_[d] = Kokkos::View<double*, memory_space>("gas.face_drag_source", nf);
   }
+}
+
+// The cells across the lower and upper face along each axis; -1 beyond the box (the walls and
+// the distributor carry no coefficient, the open top a Dirichlet one), and none for a single
+// periodic cell, whose two faces are one.
+template <class ExecSpace>
+void GasSolver<ExecSpace>::build_poisson_neighbors() {
+  const auto neighbor = neighbor_;
+  const GasGrid grid = params_.grid;
+  Kokkos::parallel_for(
+      "gas::poisson_neighbors", Kokkos::RangePolicy<ExecSpace>(0, grid.num_cells()), KOKKOS_LAMBDA(const int cell) {
+        int c[3];
+        grid.cell_coords(cell, c[0], c[1], c[2]);
+        for (int d = 0; d < 3; ++d)
+          for (int side = 0; side < 2; ++side) {
+            const int m = grid.neighbor_index(d, c[d], side == 0 ? -1 : +1);
+            int nb[3] = {c[0], c[1], c[2]};
+            nb[d] = m;
+            const bool single = grid.periodic(d) && grid.cells_along(d) == 1;
+            neighbor(cell, 2 * d + side) = (m < 0 || single) ? -1 : grid.cell(nb[0], nb[1], nb[2]);
+          }
+      });
 }
 
 template <class ExecSpace>
@@ -184,6 +211,8 @@ void GasSolver<ExecSpace>::assemble_pressure_rhs() {
   const FaceTriple<Kokkos::View<double*, memory_space>> uh{u_hat_[0], u_hat_[1], u_hat_[2]};
   const FaceTriple<Kokkos::View<double*, memory_space>> kf{k_[0], k_[1], k_[2]};
   const auto eps = eps_, eps_prev = eps_prev_, rhs = rhs_, diag = diag_;
+  const auto stencil = stencil_;
+  Kokkos::deep_copy(stencil, 0.0);
   Kokkos::parallel_for(
       "gas::pressure_rhs", Kokkos::RangePolicy<ExecSpace>(0, g.num_cells()), KOKKOS_LAMBDA(const int cell) {
         int c[3];
@@ -197,6 +226,8 @@ void GasSolver<ExecSpace>::assemble_pressure_rhs() {
           divergence += (face_porosity(g, eps, d, hi) * uh[d](f_hi) - face_porosity(g, eps, d, lo) * uh[d](f_lo)) /
                         g.spacing(d);
           diagonal += kf[d](f_lo) + kf[d](f_hi);
+          stencil(cell, 2 * d) = kf[d](f_lo);
+          stencil(cell, 2 * d + 1) = kf[d](f_hi);
         }
         rhs(cell) = -(eps(cell) - eps_prev(cell)) / dt - divergence;
         diag(cell) = diagonal > 0 ? diagonal : 1.0;
@@ -204,52 +235,72 @@ void GasSolver<ExecSpace>::assemble_pressure_rhs() {
 }
 
 // y = A x with A x = sum over faces of k_f (x_c - x_neighbour); the open top's neighbour is the
-// fixed pressure 0.
+// fixed pressure 0. The face coefficients and neighbours are gathered per cell once per step
+// (assemble_pressure_rhs, and the constructor for the neighbours).
 template <class ExecSpace>
 void GasSolver<ExecSpace>::apply_pressure_operator(CellView x, CellView y) const {
-  const GasGrid g = params_.grid;
-  const FaceTriple<Kokkos::View<double*, memory_space>> kf{k_[0], k_[1], k_[2]};
+  const auto stencil = stencil_;
+  const auto neighbor = neighbor_;
   Kokkos::parallel_for(
-      "gas::pressure_operator", Kokkos::RangePolicy<ExecSpace>(0, g.num_cells()), KOKKOS_LAMBDA(const int cell) {
-        int c[3];
-        g.cell_coords(cell, c[0], c[1], c[2]);
+      "gas::pressure_operator", Kokkos::RangePolicy<ExecSpace>(0, params_.grid.num_cells()),
+      KOKKOS_LAMBDA(const int cell) {
         const double xc = x(cell);
         double sum = 0;
-        for (int d = 0; d < 3; ++d) {
-          int lo[3] = {c[0], c[1], c[2]}, hi[3] = {c[0], c[1], c[2]};
-          hi[d] = g.face_above_cell(d, c[d]);
-          const int f_lo = g.face(d, lo[0], lo[1], lo[2]), f_hi = g.face(d, hi[0], hi[1], hi[2]);
-          if (f_lo == f_hi) continue;
-          const int m_lo = g.neighbor_index(d, c[d], -1), m_hi = g.neighbor_index(d, c[d], +1);
-          if (m_lo >= 0) {
-            lo[d] = m_lo;
-            sum += kf[d](f_lo) * (xc - x(g.cell(lo[0], lo[1], lo[2])));
-          }
-          if (m_hi >= 0) {
-            int nb[3] = {c[0], c[1], c[2]};
-            nb[d] = m_hi;
-            sum += kf[d](f_hi) * (xc - x(g.cell(nb[0], nb[1], nb[2])));
-          } else {
-            sum += kf[d](f_hi) * xc;  // zero unless this is the open top
-          }
+        for (int s = 0; s < 6; ++s) {
+          const int nb = neighbor(cell, s);
+          sum += stencil(cell, s) * (xc - (nb >= 0 ? x(nb) : 0.0));
         }
         y(cell) = sum;
+      });
+}
+
+// z = M^-1 r with M the operator's diagonal and its couplings along z: one tridiagonal solve
+// (Thomas) per column of cells. M is symmetric and diagonally dominant, hence positive definite,
+// and it takes the tall direction's coupling, which a point-Jacobi leaves to the iterations, out
+// of the conditioning: the seed's 20 x 160 grid converges in a few tens of iterations.
+template <class ExecSpace>
+void GasSolver<ExecSpace>::precondition(CellView r, CellView z) const {
+  const GasGrid g = params_.grid;
+  const auto kz = k_[2];
+  const auto diag = diag_;
+  const auto cp = line_c_, dp = line_d_;
+  Kokkos::parallel_for(
+      "gas::line_preconditioner", Kokkos::RangePolicy<ExecSpace>(0, g.nx * g.ny), KOKKOS_LAMBDA(const int t) {
+        const int i = t % g.nx, j = t / g.nx;
+        double previous_c = 0, previous_d = 0;
+        for (int k = 0; k < g.nz; ++k) {
+          const int cell = g.cell(i, j, k);
+          const double lower = k > 0 ? -kz(g.face(2, i, j, k)) : 0.0;
+          const double upper = k < g.nz - 1 ? -kz(g.face(2, i, j, k + 1)) : 0.0;
+          const double m = diag(cell) - lower * previous_c;
+          previous_c = upper / m;
+          previous_d = (r(cell) - lower * previous_d) / m;
+          cp(cell) = previous_c;
+          dp(cell) = previous_d;
+        }
+        double next = 0;
+        for (int k = g.nz - 1; k >= 0; --k) {
+          const int cell = g.cell(i, j, k);
+          next = dp(cell) - cp(cell) * next;
+          z(cell) = next;
+        }
       });
 }
 
 template <class ExecSpace>
 int GasSolver<ExecSpace>::solve_pressure(double& relative_residual) {
   const int n = params_.grid.num_cells();
-  const auto x = p_, b = rhs_, r = r_, z = z_, dir = dir_, q = q_, diag = diag_;
+  const auto x = p_, b = rhs_, r = r_, z = z_, dir = dir_, q = q_;
   auto dot = [n](const char* label, CellView u, CellView v) { return gas_detail::dot<ExecSpace>(label, n, u, v); };
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   apply_pressure_operator(x, q);
   Kokkos::parallel_for(
       "gas::cg_init", Policy(0, n), KOKKOS_LAMBDA(const int i) {
         r(i) = b(i) - q(i);
-        z(i) = r(i) / diag(i);
-        dir(i) = z(i);
       });
+  precondition(r, z);
+  Kokkos::parallel_for(
+      "gas::cg_first_direction", Policy(0, n), KOKKOS_LAMBDA(const int i) { dir(i) = z(i); });
   // The residual is judged against the flux terms themselves, not against b alone, which is
   // tiny in a steady flow.
   const double b_norm = std::sqrt(dot("gas::cg_bb", b, b));
@@ -265,8 +316,8 @@ int GasSolver<ExecSpace>::solve_pressure(double& relative_residual) {
         "gas::cg_update", Policy(0, n), KOKKOS_LAMBDA(const int i) {
           x(i) += alpha * dir(i);
           r(i) -= alpha * q(i);
-          z(i) = r(i) / diag(i);
         });
+    precondition(r, z);
     r_norm = std::sqrt(dot("gas::cg_rr", r, r));
     const double rz_new = dot("gas::cg_rz", r, z);
     const double beta = rz_new / rz;

@@ -12,7 +12,7 @@
 // One step (fractional step / pressure projection): explicit advection (first-order upwind fluxes) and
 // viscosity, implicit drag, then a pressure Poisson equation
 //   -div(eps a grad p) = -(eps^{n+1} - eps^n)/dt - div(eps u_hat),   a = (1 - s)/(rho eps/dt + B),
-// solved by Jacobi-preconditioned CG with reproducible dot products, so that the averaged
+// solved by CG with a z-line (tridiagonal) preconditioner and reproducible dot products, so that the averaged
 // continuity equation, d(eps)/dt included, holds to the solver tolerance.
 //
 // Boundaries: superficial velocity U at the distributor (z = lo: eps u_z = U, no slip across it),
@@ -95,13 +95,17 @@ class GasSolver {
   GasStepReport measure() const;
   int solve_pressure(double& relative_residual);
   void apply_pressure_operator(CellView x, CellView y) const;
+  void precondition(CellView r, CellView z) const;
+  void build_poisson_neighbors();
 
  private:
   GasParameters params_;
   CellView eps_, eps_prev_, p_;
   Kokkos::View<double*, memory_space> u_[3], u_hat_[3], a_[3], k_[3], grad_p_[3];
   Kokkos::View<double*, memory_space> solid_face_[3], drag_face_[3], source_face_[3];
-  CellView rhs_, diag_, r_, z_, dir_, q_;
+  CellView rhs_, diag_, r_, z_, dir_, q_, line_c_, line_d_;
+  Kokkos::View<double* [6], memory_space> stencil_;  // face coefficients per cell: -x, +x, -y, +y, -z, +z
+  Kokkos::View<int* [6], memory_space> neighbor_;    // the cell across each of them, or -1
   double time_ = 0;
   long long steps_ = 0;
   bool have_previous_ = false;
