@@ -54,6 +54,22 @@ KOKKOS_INLINE_FUNCTION int slot_cell(const GasGrid& g, int i0, int j0, int k0, i
   return g.cell(i < g.nx ? i : g.nx - 1, j, k < g.nz ? k : g.nz - 1);
 }
 
+// What particle p reads of a cell field: sum over its stencil slots of fraction * value(cell),
+// the adjoint of gather_to_cells. value(c) returns a double or a Vec3.
+template <class T, class Fraction, class Value>
+KOKKOS_INLINE_FUNCTION T read_at_particle(const GasGrid& g, int base, const Fraction& fraction, int p,
+                                          const Value& value) {
+  int i0, j0, k0;
+  g.cell_coords(base, i0, j0, k0);
+  T sum{};
+  for (int s = 0; s < 8; ++s) {
+    const double f = fraction(p, s);
+    if (f == 0) continue;
+    sum = sum + f * value(slot_cell(g, i0, j0, k0, s));
+  }
+  return sum;
+}
+
 KOKKOS_INLINE_FUNCTION Vec3 drag_force(DragLaw law, const DragInput& in) {
   if (law == DragLaw::di_felice) return di_felice_sphere_drag(in);
   if (law == DragLaw::ergun_wen_yu) return ergun_wen_yu_drag(in);
@@ -63,6 +79,7 @@ KOKKOS_INLINE_FUNCTION Vec3 drag_force(DragLaw law, const DragInput& in) {
 }  // namespace coupling_detail
 
 using coupling_detail::clamp_index;
+using coupling_detail::read_at_particle;
 using coupling_detail::slot_cell;
 using coupling_detail::wrap_index;
 
@@ -259,17 +276,8 @@ void ParticleGasCoupling<ExecSpace>::exchange_coefficients(const ParticleState<m
   const auto values = particle_values_;
   Kokkos::parallel_for(
       "coupling::drag_coefficients", Kokkos::RangePolicy<ExecSpace>(0, n_), KOKKOS_LAMBDA(const int p) {
-        int i0, j0, k0;
-        g.cell_coords(base(p), i0, j0, k0);
-        double e = 0;
-        Vec3 u{0, 0, 0};
-        for (int s = 0; s < 8; ++s) {
-          const double f = fraction(p, s);
-          if (f == 0) continue;
-          const int c = slot_cell(g, i0, j0, k0, s);
-          e += f * eps(c);
-          u = u + f * Vec3{cell_velocity(c, 0), cell_velocity(c, 1), cell_velocity(c, 2)};
-        }
+        const double e = read_at_particle<double>(g, base(p), fraction, p, [&](int c) { return eps(c); });
+        const Vec3 u = read_at_particle<Vec3>(g, base(p), fraction, p, [&](int c) { return load3(cell_velocity, c); });
         const Shape sh = table(shape(p));
         const Vec3 v = load3(velocity, p);
         DragInput in;
@@ -325,16 +333,9 @@ void ParticleGasCoupling<ExecSpace>::particle_forces(const ParticleState<memory_
   const auto pressure = pressure_force_;
   Kokkos::parallel_for(
       "coupling::particle_forces", Kokkos::RangePolicy<ExecSpace>(0, n_), KOKKOS_LAMBDA(const int p) {
-        int i0, j0, k0;
-        g.cell_coords(base(p), i0, j0, k0);
-        Vec3 u{0, 0, 0}, grad{0, 0, 0};
-        for (int s = 0; s < 8; ++s) {
-          const double f = fraction(p, s);
-          if (f == 0) continue;
-          const int c = slot_cell(g, i0, j0, k0, s);
-          u = u + f * Vec3{cell_velocity(c, 0), cell_velocity(c, 1), cell_velocity(c, 2)};
-          grad = grad + f * Vec3{cell_gradient(c, 0), cell_gradient(c, 1), cell_gradient(c, 2)};
-        }
+        const Vec3 u = read_at_particle<Vec3>(g, base(p), fraction, p, [&](int c) { return load3(cell_velocity, c); });
+        const Vec3 grad =
+            read_at_particle<Vec3>(g, base(p), fraction, p, [&](int c) { return load3(cell_gradient, c); });
         const Vec3 fd = beta(p) * (u - load3(v_exchange, p));
         const Vec3 fp = pressure_gradient_force(table(shape(p)).volume, grad);
         store3(drag, p, fd);
