@@ -8,13 +8,6 @@ namespace fluidize {
 
 namespace {
 
-template <class T>
-const T& entry(const std::map<std::string, T>& m, const std::string& key) {
-  const auto it = m.find(key);
-  if (it == m.end()) throw std::runtime_error("checkpoint: missing entry '" + key + "'");
-  return it->second;
-}
-
 std::vector<int> to_int(const std::vector<long long>& v) { return {v.begin(), v.end()}; }
 
 }  // namespace
@@ -51,32 +44,32 @@ Checkpoint to_checkpoint(const DemHostState& s) {
 
 DemHostState from_checkpoint(const Checkpoint& c) {
   DemHostState s;
-  s.step = entry(c.int_attributes, "step");
-  s.time = entry(c.real_attributes, "time");
-  s.iteration_cap_hits = entry(c.int_attributes, "iteration_cap_hits");
-  s.deep_overlaps = entry(c.int_attributes, "deep_overlaps");
-  s.list_builds = entry(c.int_attributes, "list_builds");
-  s.id = entry(c.int_arrays, "id");
-  s.shape = to_int(entry(c.int_arrays, "shape"));
-  s.position = entry(c.real_arrays, "position");
-  s.velocity = entry(c.real_arrays, "velocity");
-  s.quaternion = entry(c.real_arrays, "quaternion");
-  s.angular_momentum = entry(c.real_arrays, "angular_momentum");
-  s.force = entry(c.real_arrays, "force");
-  s.torque = entry(c.real_arrays, "torque");
-  s.reference_position = entry(c.real_arrays, "reference_position");
-  s.history_first_id = entry(c.int_arrays, "history_first_id");
-  s.history_second_id = entry(c.int_arrays, "history_second_id");
-  s.history_tangential = entry(c.real_arrays, "history_tangential");
-  s.history_warm_start = entry(c.real_arrays, "history_warm_start");
-  s.wall_history = entry(c.real_arrays, "wall_history");
+  s.step = checkpoint_entry(c.int_attributes, "step");
+  s.time = checkpoint_entry(c.real_attributes, "time");
+  s.iteration_cap_hits = checkpoint_entry(c.int_attributes, "iteration_cap_hits");
+  s.deep_overlaps = checkpoint_entry(c.int_attributes, "deep_overlaps");
+  s.list_builds = checkpoint_entry(c.int_attributes, "list_builds");
+  s.id = checkpoint_entry(c.int_arrays, "id");
+  s.shape = to_int(checkpoint_entry(c.int_arrays, "shape"));
+  s.position = checkpoint_entry(c.real_arrays, "position");
+  s.velocity = checkpoint_entry(c.real_arrays, "velocity");
+  s.quaternion = checkpoint_entry(c.real_arrays, "quaternion");
+  s.angular_momentum = checkpoint_entry(c.real_arrays, "angular_momentum");
+  s.force = checkpoint_entry(c.real_arrays, "force");
+  s.torque = checkpoint_entry(c.real_arrays, "torque");
+  s.reference_position = checkpoint_entry(c.real_arrays, "reference_position");
+  s.history_first_id = checkpoint_entry(c.int_arrays, "history_first_id");
+  s.history_second_id = checkpoint_entry(c.int_arrays, "history_second_id");
+  s.history_tangential = checkpoint_entry(c.real_arrays, "history_tangential");
+  s.history_warm_start = checkpoint_entry(c.real_arrays, "history_warm_start");
+  s.wall_history = checkpoint_entry(c.real_arrays, "wall_history");
   const auto version = c.int_attributes.find("format_version");
   const long long format = version == c.int_attributes.end() ? 1 : version->second;
   if (format > checkpoint_format)
     throw std::runtime_error("checkpoint: format " + std::to_string(format) + " is newer than this Fluidize reads (" +
                              std::to_string(checkpoint_format) + ")");
   if (format >= 3) {
-    s.history_vdw_normal = entry(c.real_arrays, "history_vdw_normal");
+    s.history_vdw_normal = checkpoint_entry(c.real_arrays, "history_vdw_normal");
   } else {  // no cohesion history: the gap solves start cold
     s.history_vdw_normal.assign(3 * s.history_first_id.size(), 0.0);
   }

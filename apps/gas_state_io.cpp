@@ -21,39 +21,31 @@ void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseReco
   const CouplingMeasurement& m = s.last;
   c.real_arrays["gas_last_measurement"] = {m.pressure_drop, m.pressure_drop_dynamic, m.gas_force_z, m.drag_force_z,
                                            m.bed_height, m.bed_porosity, m.momentum_imbalance,
-                                           m.superficial_velocity_top, double(m.step.cg_iterations),
+                                           double(m.step.cg_iterations),
                                            m.step.cg_relative_residual, double(m.step.cg_converged),
                                            m.step.continuity_residual, m.step.max_cfl};
   c.real_arrays["gas_sample_time"] = record.sample_time;
   c.real_arrays["gas_sample_pressure_drop"] = record.sample_pressure_drop;
 }
 
-namespace {
-template <class T>
-const T& entry(const std::map<std::string, T>& m, const std::string& key) {
-  const auto it = m.find(key);
-  if (it == m.end()) throw std::runtime_error("checkpoint: missing gas entry '" + key + "'");
-  return it->second;
-}
-}  // namespace
 
 bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& record) {
   const auto active = c.int_attributes.find("gas_active");
   if (active == c.int_attributes.end() || active->second == 0) return false;
   record.active = true;
-  record.start_step = entry(c.int_attributes, "gas_start_step");
-  record.start_time = entry(c.real_attributes, "gas_start_time");
-  s.gas_steps = entry(c.int_attributes, "gas_steps");
-  s.gas_time = entry(c.real_attributes, "gas_time");
-  s.porosity = entry(c.real_arrays, "gas_porosity");
-  s.previous_porosity = entry(c.real_arrays, "gas_previous_porosity");
-  s.pressure = entry(c.real_arrays, "gas_pressure");
-  s.velocity_x = entry(c.real_arrays, "gas_velocity_x");
-  s.velocity_y = entry(c.real_arrays, "gas_velocity_y");
-  s.velocity_z = entry(c.real_arrays, "gas_velocity_z");
-  s.external_force = entry(c.real_arrays, "particle_fluid_force");
-  const std::vector<double>& v = entry(c.real_arrays, "gas_last_measurement");
-  if (v.size() != 13) throw std::runtime_error("checkpoint: gas_last_measurement has the wrong length");
+  record.start_step = checkpoint_entry(c.int_attributes, "gas_start_step");
+  record.start_time = checkpoint_entry(c.real_attributes, "gas_start_time");
+  s.gas_steps = checkpoint_entry(c.int_attributes, "gas_steps");
+  s.gas_time = checkpoint_entry(c.real_attributes, "gas_time");
+  s.porosity = checkpoint_entry(c.real_arrays, "gas_porosity");
+  s.previous_porosity = checkpoint_entry(c.real_arrays, "gas_previous_porosity");
+  s.pressure = checkpoint_entry(c.real_arrays, "gas_pressure");
+  s.velocity_x = checkpoint_entry(c.real_arrays, "gas_velocity_x");
+  s.velocity_y = checkpoint_entry(c.real_arrays, "gas_velocity_y");
+  s.velocity_z = checkpoint_entry(c.real_arrays, "gas_velocity_z");
+  s.external_force = checkpoint_entry(c.real_arrays, "particle_fluid_force");
+  const std::vector<double>& v = checkpoint_entry(c.real_arrays, "gas_last_measurement");
+  if (v.size() != 12) throw std::runtime_error("checkpoint: gas_last_measurement has the wrong length");
   CouplingMeasurement& m = s.last;
   m.pressure_drop = v[0];
   m.pressure_drop_dynamic = v[1];
@@ -62,14 +54,13 @@ bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& r
   m.bed_height = v[4];
   m.bed_porosity = v[5];
   m.momentum_imbalance = v[6];
-  m.superficial_velocity_top = v[7];
-  m.step.cg_iterations = static_cast<int>(v[8]);
-  m.step.cg_relative_residual = v[9];
-  m.step.cg_converged = v[10] != 0;
-  m.step.continuity_residual = v[11];
-  m.step.max_cfl = v[12];
-  record.sample_time = entry(c.real_arrays, "gas_sample_time");
-  record.sample_pressure_drop = entry(c.real_arrays, "gas_sample_pressure_drop");
+  m.step.cg_iterations = static_cast<int>(v[7]);
+  m.step.cg_relative_residual = v[8];
+  m.step.cg_converged = v[9] != 0;
+  m.step.continuity_residual = v[10];
+  m.step.max_cfl = v[11];
+  record.sample_time = checkpoint_entry(c.real_arrays, "gas_sample_time");
+  record.sample_pressure_drop = checkpoint_entry(c.real_arrays, "gas_sample_pressure_drop");
   return true;
 }
 

@@ -205,6 +205,14 @@ int run_case(const RunOptions& opt) {
   }
   int last_outside = diag.outside_domain;
   int exit_status = 0;
+  // A guard (DEM or gas) stops the run: the state goes to failure_checkpoint.h5 for inspection.
+  auto stop_for_inspection = [&](const std::string& what) {
+    const std::string path = (out / "failure_checkpoint.h5").string();
+    write_checkpoint_now(path);
+    std::cerr << "fluidize: " << what << " The state was written to " << path << " for inspection.\n";
+    status = "failed";
+    exit_status = 1;
+  };
 
   try {
     while (solver.step_count() < cad.end) {
@@ -218,12 +226,9 @@ int run_case(const RunOptions& opt) {
         gas_record.sample_pressure_drop.push_back(coupler->last().pressure_drop_dynamic);
         const std::string failure = gas_guard_failure(coupler->last());
         if (!failure.empty()) {
-          const std::string path = (out / "failure_checkpoint.h5").string();
-          write_checkpoint_now(path);
-          std::cerr << "fluidize: run stopped at step " << step << " (t = " << solver.time() << " s): " << failure
-                    << " The state was written to " << path << " for inspection.\n";
-          status = "failed";
-          exit_status = 1;
+          std::ostringstream what;
+          what << "run stopped at step " << step << " (t = " << solver.time() << " s): " << failure;
+          stop_for_inspection(what.str());
           break;
         }
       }
@@ -236,12 +241,7 @@ int run_case(const RunOptions& opt) {
              double(diag.outside_domain), double(solver.list_builds()), double(diag.iteration_cap_hits),
              double(diag.deep_overlaps), double(diag.cohesive_pairs)});
         if (guard_fired(diag, config)) {
-          const std::string failure = (out / "failure_checkpoint.h5").string();
-          write_checkpoint_now(failure);
-          std::cerr << "fluidize: " << describe_guard_failure(diag, solver, pc, config)
-                    << " The state was written to " << failure << " for inspection.\n";
-          status = "failed";
-          exit_status = 1;
+          stop_for_inspection(describe_guard_failure(diag, solver, pc, config));
           break;
         }
         if (diag.outside_domain != last_outside) {

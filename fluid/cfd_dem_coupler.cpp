@@ -38,6 +38,16 @@ CfdDemCoupler<ExecSpace>::CfdDemCoupler(const CouplingSettings& settings, DemSol
                 dem.particles().size()),
       force_("cfd_dem.particle_fluid_force", dem.particles().size()) {
   if (settings.dem_steps_per_gas_step < 1) throw std::invalid_argument("CfdDemCoupler: dem_steps_per_gas_step < 1");
+  particle_volume_ = sum_particle_volume();
+}
+
+// The particles' volume, fixed for the run (shapes and count do not change).
+template <class ExecSpace>
+double CfdDemCoupler<ExecSpace>::sum_particle_volume() const {
+  const auto shape = dem_.particles().shape;
+  const auto table = dem_.shapes().device;
+  return deterministic_sum<ExecSpace>("cfd_dem::particle_volume", dem_.particles().size(),
+                                      KOKKOS_LAMBDA(const int i) { return table(shape(i)).volume; });
 }
 
 template <class ExecSpace>
@@ -88,8 +98,7 @@ CouplingMeasurement CfdDemCoupler<ExecSpace>::measure() const {
   // distributor's pressure is the bottom layer's: the first pressure node, where the discrete
   // momentum balance of the gas begins (below it the floor's fixed inflow has no momentum
   // equation; extrapolating to z = 0 would add half a cell of bed gradient no force balances).
-  std::vector<double> layer(g.nz);
-  for (int k = 0; k < g.nz; ++k) layer[k] = gas_.layer_mean_pressure(k);
+  const std::vector<double> layer = gas_.layer_mean_pressures();
   auto pressure_at = [&](double z) {
     const double t = (z - g.lo.z) / g.h.z - 0.5;  // in layer-centre units
     if (t <= 0) return layer[0];
@@ -110,15 +119,13 @@ CouplingMeasurement CfdDemCoupler<ExecSpace>::measure() const {
   m.drag_force_z = t.drag.z;
   const double scale = norm(t.on_particles);
   m.momentum_imbalance = scale > 0 ? norm(t.on_particles + t.on_gas) / scale : 0.0;
-  m.superficial_velocity_top = gas_.layer_superficial_velocity(g.nz);
 
   const auto x = dem_.particles().position;
   const auto shape = dem_.particles().shape;
   const auto table = dem_.shapes().device;
   const double floor = g.lo.z;
   const int n = dem_.particles().size();
-  const double volume = deterministic_sum<ExecSpace>("cfd_dem::particle_volume", n,
-                                                     KOKKOS_LAMBDA(const int i) { return table(shape(i)).volume; });
+  const double volume = particle_volume_;
   const double moment = deterministic_sum<ExecSpace>(
       "cfd_dem::volume_height", n, KOKKOS_LAMBDA(const int i) { return table(shape(i)).volume * (x(i, 2) - floor); });
   m.bed_height = volume > 0 ? 2 * moment / volume : 0.0;

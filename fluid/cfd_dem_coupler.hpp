@@ -28,7 +28,6 @@ struct CouplingMeasurement {
   double bed_height = 0;             // twice the mean particle height above the floor [m]
   double bed_porosity = 0;           // 1 - particle volume / (width thickness bed_height)
   double momentum_imbalance = 0;     // |sum on particles + sum on gas| / |sum on particles| [-]
-  double superficial_velocity_top = 0;  // eps u_z through the open top, mean [m/s]
   GasStepReport step;
 };
 
@@ -69,6 +68,7 @@ class CfdDemCoupler {
 
   // Public only because nvcc allows no device lambda in a private member function.
   void hand_force_to_dem();
+  double sum_particle_volume() const;
 
  private:
   CouplingSettings settings_;
@@ -78,6 +78,7 @@ class CfdDemCoupler {
   Kokkos::View<double* [3], typename ExecSpace::memory_space> force_;
   CouplingMeasurement last_;
   double gas_seconds_ = 0;
+  double particle_volume_ = 0;  // sum of V_i [m^3]
 };
 
 }  // namespace fluidize

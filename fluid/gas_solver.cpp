@@ -11,6 +11,7 @@ namespace fluidize {
 
 using gas_detail::momentum_flux;
 using gas_detail::face_porosity;
+using gas_detail::flux_divergence;
 using gas_detail::FaceTriple;
 using gas_detail::shifted_face_value;
 
@@ -217,19 +218,17 @@ void GasSolver<ExecSpace>::assemble_pressure_rhs() {
       "gas::pressure_rhs", Kokkos::RangePolicy<ExecSpace>(0, g.num_cells()), KOKKOS_LAMBDA(const int cell) {
         int c[3];
         g.cell_coords(cell, c[0], c[1], c[2]);
-        double divergence = 0, diagonal = 0;
+        double diagonal = 0;
         for (int d = 0; d < 3; ++d) {
-          int lo[3] = {c[0], c[1], c[2]}, hi[3] = {c[0], c[1], c[2]};
+          int hi[3] = {c[0], c[1], c[2]};
           hi[d] = g.face_above_cell(d, c[d]);
-          const int f_lo = g.face(d, lo[0], lo[1], lo[2]), f_hi = g.face(d, hi[0], hi[1], hi[2]);
-          if (f_lo == f_hi) continue;  // a single periodic cell: no flux across it
-          divergence += (face_porosity(g, eps, d, hi) * uh[d](f_hi) - face_porosity(g, eps, d, lo) * uh[d](f_lo)) /
-                        g.spacing(d);
+          const int f_lo = g.face(d, c[0], c[1], c[2]), f_hi = g.face(d, hi[0], hi[1], hi[2]);
+          if (f_lo == f_hi) continue;  // a single periodic cell: no coupling across it
           diagonal += kf[d](f_lo) + kf[d](f_hi);
           stencil(cell, 2 * d) = kf[d](f_lo);
           stencil(cell, 2 * d + 1) = kf[d](f_hi);
         }
-        rhs(cell) = -(eps(cell) - eps_prev(cell)) / dt - divergence;
+        rhs(cell) = -(eps(cell) - eps_prev(cell)) / dt - flux_divergence(g, eps, uh, c);
         diag(cell) = diagonal > 0 ? diagonal : 1.0;
       });
 }
@@ -368,16 +367,7 @@ GasStepReport GasSolver<ExecSpace>::measure() const {
       KOKKOS_LAMBDA(const int cell, double& m) {
         int c[3];
         g.cell_coords(cell, c[0], c[1], c[2]);
-        double divergence = 0;
-        for (int d = 0; d < 3; ++d) {
-          int hi[3] = {c[0], c[1], c[2]};
-          hi[d] = g.face_above_cell(d, c[d]);
-          const int f_lo = g.face(d, c[0], c[1], c[2]), f_hi = g.face(d, hi[0], hi[1], hi[2]);
-          if (f_lo == f_hi) continue;
-          divergence += (face_porosity(g, eps, d, hi) * vel[d](f_hi) - face_porosity(g, eps, d, c) * vel[d](f_lo)) /
-                        g.spacing(d);
-        }
-        const double value = kx::abs((eps(cell) - eps_prev(cell)) / dt + divergence);
+        const double value = kx::abs((eps(cell) - eps_prev(cell)) / dt + flux_divergence(g, eps, vel, c));
         if (!(value <= m)) m = value;  // a NaN wins, so it is seen
       },
       Kokkos::Max<double>(residual));
@@ -422,14 +412,22 @@ GasStepReport GasSolver<ExecSpace>::step(CellView porosity, CellView solid_fract
   return report;
 }
 
+// One kernel for all layers, each summed in index order by one thread: the same bits on any
+// thread count, and one copy to the host instead of a reduction per layer.
 template <class ExecSpace>
-double GasSolver<ExecSpace>::layer_mean_pressure(int k) const {
+std::vector<double> GasSolver<ExecSpace>::layer_mean_pressures() const {
   const GasGrid g = params_.grid;
   const int n = g.nx * g.ny;
   const auto p = p_;
-  return deterministic_sum<ExecSpace>("gas::layer_pressure", n,
-                                      KOKKOS_LAMBDA(const int t) { return p(g.cell(t % g.nx, t / g.nx, k)); }) /
-         n;
+  Kokkos::View<double*, memory_space> means("gas.layer_pressure", g.nz);
+  Kokkos::parallel_for(
+      "gas::layer_pressure", Kokkos::RangePolicy<ExecSpace>(0, g.nz), KOKKOS_LAMBDA(const int k) {
+        double sum = 0;
+        for (int t = 0; t < n; ++t) sum += p(g.cell(t % g.nx, t / g.nx, k));
+        means(k) = sum / n;
+      });
+  auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), means);
+  return std::vector<double>(host.data(), host.data() + g.nz);
 }
 
 template <class ExecSpace>

@@ -19,6 +19,7 @@
 // fixed pressure p = 0 at the open top (zero-gradient velocity), no-slip side walls, periodic in y.
 #include <Kokkos_Core.hpp>
 #include <string>
+#include <vector>
 
 #include "fluid/gas_grid.hpp"
 
@@ -73,8 +74,8 @@ class GasSolver {
   Kokkos::View<double*, memory_space> face_drag_coefficient(int d) const { return drag_face_[d]; }
   Kokkos::View<double*, memory_space> face_drag_source(int d) const { return source_face_[d]; }
 
-  // Mean of the pressure over the cells of layer k [Pa] (all x, y), reproducibly summed.
-  double layer_mean_pressure(int k) const;
+  // Mean of the pressure over the cells of each layer k = 0..nz-1 [Pa] (all x, y), reproducibly summed.
+  std::vector<double> layer_mean_pressures() const;
   // Superficial velocity eps u_z averaged over the faces of z-face layer m [m/s].
   double layer_superficial_velocity(int m) const;
   double time() const { return time_; }

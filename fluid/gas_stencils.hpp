@@ -62,6 +62,21 @@ KOKKOS_INLINE_FUNCTION double continuity_flux(const GasGrid& g, const E& eps, co
   return face_porosity(g, eps, e, f) * ue(g.face(e, f[0], f[1], f[2]));
 }
 
+// div(eps u) of cell c from the continuity fluxes through its faces (a single periodic cell along
+// an axis has one face there, hence no flux across it).
+template <class E, class V>
+KOKKOS_INLINE_FUNCTION double flux_divergence(const GasGrid& g, const E& eps, const FaceTriple<V>& vel, const int c[3]) {
+  double divergence = 0;
+  for (int d = 0; d < 3; ++d) {
+    int hi[3] = {c[0], c[1], c[2]};
+    hi[d] = g.face_above_cell(d, c[d]);
+    const int f_lo = g.face(d, c[0], c[1], c[2]), f_hi = g.face(d, hi[0], hi[1], hi[2]);
+    if (f_lo == f_hi) continue;
+    divergence += (continuity_flux(g, eps, vel[d], d, hi) - continuity_flux(g, eps, vel[d], d, c)) / g.spacing(d);
+  }
+  return divergence;
+}
+
 // Flux of the d-velocity through side `step` (+1 or -1) along e of the control volume around the
 // interior d-face c: the continuity flux eps u_e at that side (interpolated from the faces that
 // meet there) times the upwind value of u_d. Upwind values beyond a wall or the distributor are

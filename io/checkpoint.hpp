@@ -2,6 +2,7 @@
 // Restart files: everything a restart needs as named arrays and scalar attributes, stored in HDF5
 // so that every value, NaN payloads and signed zeros included, comes back bit for bit.
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,14 @@ struct Checkpoint {
   std::map<std::string, std::vector<double>> real_arrays;
   std::map<std::string, std::vector<long long>> int_arrays;
 };
+
+// The entry `key` of one of a checkpoint's maps; a missing one is a std::runtime_error naming it.
+template <class T>
+const T& checkpoint_entry(const std::map<std::string, T>& entries, const std::string& key) {
+  const auto it = entries.find(key);
+  if (it == entries.end()) throw std::runtime_error("checkpoint: missing entry '" + key + "'");
+  return it->second;
+}
 
 // Writes path + ".tmp", syncs it to disk, then renames it over path: a crash leaves either the old
 // checkpoint or the new one, never half a file. Array names must be non-empty, without '/', not ".".

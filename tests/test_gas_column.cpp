@@ -81,7 +81,8 @@ TEST(GasColumn, ChannelDevelopsPoiseuilleFlowWithTheWallFrictionPressureGradient
 
   // Pressure gradient in the developed part (the entrance length is ~0.05 Re W, a few cells).
   const int k1 = 15, k2 = 35;
-  const double dpdz = (gas.layer_mean_pressure(k2) - gas.layer_mean_pressure(k1)) / ((k2 - k1) * p.grid.h.z);
+  const std::vector<double> layer = gas.layer_mean_pressures();
+  const double dpdz = (layer[k2] - layer[k1]) / ((k2 - k1) * p.grid.h.z);
   const double analytic = -12 * p.viscosity * U / (W * W);
   const double discrete = discrete_poiseuille_gradient(nx, p.grid.h.x, p.viscosity, U);
   EXPECT_NEAR(dpdz / discrete, 1.0, 1e-6) << dpdz << " vs discrete " << discrete;
@@ -140,9 +141,10 @@ TEST(GasColumn, QuiescentColumnIsHydrostatic) {
   NoParticles none(p.grid.num_cells());
   gas.initialize(none.porosity);
   for (int s = 0; s < 5; ++s) gas.step(none.porosity, none.solid, none.drag, none.source);
+  const std::vector<double> layer = gas.layer_mean_pressures();
   for (int k = 0; k < p.grid.nz; ++k) {
     const double z = (k + 0.5) * p.grid.h.z;
-    EXPECT_NEAR(gas.layer_mean_pressure(k), p.density * 9.81 * (0.1 - z), 1e-9) << "layer " << k;
+    EXPECT_NEAR(layer[k], p.density * 9.81 * (0.1 - z), 1e-9) << "layer " << k;
   }
   double max_speed = 0;
   for (int d = 0; d < 3; ++d)

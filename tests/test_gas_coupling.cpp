@@ -182,7 +182,8 @@ FrozenBedResult frozen_bed(DragLaw law, double U) {
   }
   const int k1 = 6, k2 = 14;
   FrozenBedResult r;
-  r.measured = -(gas.layer_mean_pressure(k2) - gas.layer_mean_pressure(k1)) / ((k2 - k1) * cell) - p.density * 9.81;
+  const std::vector<double> layer = gas.layer_mean_pressures();
+  r.measured = -(layer[k2] - layer[k1]) / ((k2 - k1) * cell) - p.density * 9.81;
   r.eps = 1 - 27 * shapes[0].volume / p.grid.cell_volume();
   fluidize::DragInput in;
   in.slip = {0, 0, U / r.eps};
