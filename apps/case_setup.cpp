@@ -64,6 +64,9 @@ std::optional<CouplingSettings> coupling_for(const CaseConfig& c, const DemParam
   s.gas.superficial_velocity = g.superficial_velocity;
   s.gas.gravity = c.gravity;
   s.gas.cg_tolerance = g.pressure_tolerance;
+  s.gas.k_epsilon = g.turbulence == "k_epsilon";
+  s.gas.turbulence.inlet_intensity = g.inlet_turbulence_intensity;
+  s.gas.turbulence.inlet_length_scale = g.inlet_length_scale;
   s.dem_steps_per_gas_step = g.dem_steps_per_gas_step;
   s.gas.dt = g.dem_steps_per_gas_step * p.dt;
   s.drag_law = g.drag_law == "di_felice"      ? DragLaw::di_felice

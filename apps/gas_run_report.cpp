@@ -21,16 +21,10 @@ const std::vector<std::string> gas_columns = {
     "drag_force_z",   "bed_height",           "bed_porosity",  "continuity_residual",   "pressure_iterations",
     "max_cfl",        "momentum_imbalance"};
 
-}  // namespace
+// With gas.turbulence: k_epsilon, after the gas columns.
+const std::vector<std::string> turbulence_columns = {"max_turbulent_viscosity_ratio", "turbulence_limited_cells"};
 
-std::vector<std::string> timeseries_columns(bool gas) {
-  std::vector<std::string> c = dem_columns;
-  if (gas) c.insert(c.end(), gas_columns.begin(), gas_columns.end());
-  return c;
-}
-
-std::vector<double> gas_row(bool active, double U, const CouplingMeasurement& m) {
-  if (!active) return std::vector<double>(gas_columns.size(), 0.0);
+std::vector<double> gas_values(double U, const CouplingMeasurement& m) {
   return {1.0,
           U,
           m.pressure_drop,
@@ -43,6 +37,24 @@ std::vector<double> gas_row(bool active, double U, const CouplingMeasurement& m)
           double(m.step.cg_iterations),
           m.step.max_cfl,
           m.momentum_imbalance};
+}
+
+}  // namespace
+
+std::vector<std::string> timeseries_columns(bool gas, bool turbulent) {
+  std::vector<std::string> c = dem_columns;
+  if (gas) c.insert(c.end(), gas_columns.begin(), gas_columns.end());
+  if (gas && turbulent) c.insert(c.end(), turbulence_columns.begin(), turbulence_columns.end());
+  return c;
+}
+
+std::vector<double> gas_row(bool active, bool turbulent, double U, const CouplingMeasurement& m) {
+  std::vector<double> row = active ? gas_values(U, m) : std::vector<double>(gas_columns.size(), 0.0);
+  if (turbulent) {
+    row.push_back(active ? m.step.turbulence.max_viscosity_ratio : 0.0);
+    row.push_back(active ? double(m.step.turbulence.limited_cells) : 0.0);
+  }
+  return row;
 }
 
 std::string gas_guard_failure(const CouplingMeasurement& m) {
@@ -67,6 +79,7 @@ JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDem
   JsonObject g;
   const GasGrid& grid = coupler.gas().grid();
   g.set("superficial_velocity_m_s", c.gas.superficial_velocity).set("drag_law", c.gas.drag_law)
+      .set("turbulence", c.gas.turbulence)
       .set("cells", std::vector<double>{double(grid.nx), double(grid.ny), double(grid.nz)})
       .set("gas_dt_s", coupler.gas().parameters().dt).set("dem_steps_per_gas_step", c.gas.dem_steps_per_gas_step)
       .set("probe_height_m", coupler.settings().probe_height).set("started", r.active)

@@ -10,11 +10,13 @@
 
 namespace fluidize {
 
-// The columns of timeseries.csv: the DEM's, then with gas the gas step's.
-std::vector<std::string> timeseries_columns(bool gas);
+// The columns of timeseries.csv: the DEM's, then with gas the gas step's, then with k-epsilon
+// the turbulence's.
+std::vector<std::string> timeseries_columns(bool gas, bool turbulent);
 
-// The gas columns of a row: the last gas step's measurements, zeros before the gas starts.
-std::vector<double> gas_row(bool active, double superficial_velocity, const CouplingMeasurement& m);
+// The gas (and turbulence) columns of a row: the last gas step's measurements, zeros before the
+// gas starts.
+std::vector<double> gas_row(bool active, bool turbulent, double superficial_velocity, const CouplingMeasurement& m);
 
 // Why the gas step stops the run (a pressure solve that did not converge, CFL > 1, a non-finite
 // state), naming the likely cause and the key to change; empty when the step is fine.

@@ -18,12 +18,18 @@ void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseReco
   c.real_arrays["gas_velocity_y"] = s.velocity_y;
   c.real_arrays["gas_velocity_z"] = s.velocity_z;
   c.real_arrays["particle_fluid_force"] = s.external_force;
+  if (!s.turbulent_kinetic_energy.empty()) {
+    c.real_arrays["gas_turbulent_kinetic_energy"] = s.turbulent_kinetic_energy;
+    c.real_arrays["gas_turbulent_dissipation"] = s.turbulent_dissipation;
+  }
   const CouplingMeasurement& m = s.last;
   c.real_arrays["gas_last_measurement"] = {m.pressure_drop, m.pressure_drop_dynamic, m.gas_force_z, m.drag_force_z,
                                            m.bed_height, m.bed_porosity, m.momentum_imbalance,
                                            double(m.step.cg_iterations),
                                            m.step.cg_relative_residual, double(m.step.cg_converged),
-                                           m.step.continuity_residual, m.step.max_cfl};
+                                           m.step.continuity_residual, m.step.max_cfl,
+                                           m.step.turbulence.max_viscosity_ratio,
+                                           double(m.step.turbulence.limited_cells)};
   c.real_arrays["gas_sample_time"] = record.sample_time;
   c.real_arrays["gas_sample_pressure_drop"] = record.sample_pressure_drop;
 }
@@ -44,8 +50,12 @@ bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& r
   s.velocity_y = checkpoint_entry(c.real_arrays, "gas_velocity_y");
   s.velocity_z = checkpoint_entry(c.real_arrays, "gas_velocity_z");
   s.external_force = checkpoint_entry(c.real_arrays, "particle_fluid_force");
+  if (c.real_arrays.count("gas_turbulent_kinetic_energy")) {
+    s.turbulent_kinetic_energy = checkpoint_entry(c.real_arrays, "gas_turbulent_kinetic_energy");
+    s.turbulent_dissipation = checkpoint_entry(c.real_arrays, "gas_turbulent_dissipation");
+  }
   const std::vector<double>& v = checkpoint_entry(c.real_arrays, "gas_last_measurement");
-  if (v.size() != 12) throw std::runtime_error("checkpoint: gas_last_measurement has the wrong length");
+  if (v.size() != 14) throw std::runtime_error("checkpoint: gas_last_measurement has the wrong length");
   CouplingMeasurement& m = s.last;
   m.pressure_drop = v[0];
   m.pressure_drop_dynamic = v[1];
@@ -59,6 +69,8 @@ bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& r
   m.step.cg_converged = v[9] != 0;
   m.step.continuity_residual = v[10];
   m.step.max_cfl = v[11];
+  m.step.turbulence.max_viscosity_ratio = v[12];
+  m.step.turbulence.limited_cells = static_cast<int>(v[13]);
   record.sample_time = checkpoint_entry(c.real_arrays, "gas_sample_time");
   record.sample_pressure_drop = checkpoint_entry(c.real_arrays, "gas_sample_pressure_drop");
   return true;

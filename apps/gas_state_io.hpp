@@ -43,6 +43,12 @@ GasSnapshotFields gas_snapshot(const CfdDemCoupler<ExecSpace>& coupler) {
   g.velocity.resize(3 * n);
   for (int c = 0; c < n; ++c)
     for (int d = 0; d < 3; ++d) g.velocity[3 * c + d] = u(c, d);
+  if (const auto* t = coupler.gas().turbulence()) {
+    auto k = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), t->kinetic_energy());
+    auto mu_t = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), t->turbulent_viscosity());
+    g.turbulent_kinetic_energy.assign(k.data(), k.data() + n);
+    g.turbulent_viscosity.assign(mu_t.data(), mu_t.data() + n);
+  }
   return g;
 }
 

@@ -117,7 +117,8 @@ int run_case(const RunOptions& opt) {
     return 2;
   }
   const bool with_gas = coupler.has_value();
-  const auto columns = timeseries_columns(with_gas);
+  const bool turbulent = with_gas && config.gas.turbulence == "k_epsilon";
+  const auto columns = timeseries_columns(with_gas, turbulent);
   const double dt = pc.params.dt;
   Cadence cad;
   cad.check = std::max(1LL, steps_for(config.settle.check_interval, dt));
@@ -183,7 +184,7 @@ int run_case(const RunOptions& opt) {
   const double U = with_gas ? config.gas.superficial_velocity : 0.0;
   auto row = [&](std::vector<double> values) {
     if (with_gas) {
-      const auto g = gas_row(gas_record.active, U, coupler->last());
+      const auto g = gas_row(gas_record.active, turbulent, U, coupler->last());
       values.insert(values.end(), g.begin(), g.end());
     }
     series->write_row(values);

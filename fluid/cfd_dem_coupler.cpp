@@ -146,6 +146,10 @@ CouplingHostState CfdDemCoupler<ExecSpace>::export_state() const {
   s.velocity_x = to_host(gas_.face_velocity(0));
   s.velocity_y = to_host(gas_.face_velocity(1));
   s.velocity_z = to_host(gas_.face_velocity(2));
+  if (const auto* t = gas_.turbulence()) {
+    s.turbulent_kinetic_energy = to_host(t->kinetic_energy());
+    s.turbulent_dissipation = to_host(t->dissipation());
+  }
   s.external_force = to_host(dem_.external_force());
   s.last = last_;
   return s;
@@ -160,6 +164,15 @@ void CfdDemCoupler<ExecSpace>::restore(const CouplingHostState& s) {
   from_host(gas_.face_velocity(1), s.velocity_y, "gas_velocity_y");
   from_host(gas_.face_velocity(2), s.velocity_z, "gas_velocity_z");
   from_host(dem_.external_force(), s.external_force, "particle_fluid_force");
+  if (auto* t = gas_.turbulence()) {
+    if (s.turbulent_kinetic_energy.empty())
+      throw std::runtime_error("checkpoint: the case has gas.turbulence: k_epsilon, but the checkpoint holds no k-epsilon "
+                               "state (written by a laminar run)");
+    typename GasSolver<ExecSpace>::CellView k("k", t->kinetic_energy().extent(0)), e("e", k.extent(0));
+    from_host(k, s.turbulent_kinetic_energy, "gas_turbulent_kinetic_energy");
+    from_host(e, s.turbulent_dissipation, "gas_turbulent_dissipation");
+    t->set_state(k, e);
+  }
   gas_.set_state(s.gas_time, s.gas_steps, true);
   last_ = s.last;
 }

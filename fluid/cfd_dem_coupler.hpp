@@ -36,6 +36,7 @@ struct CouplingHostState {
   long long gas_steps = 0;
   double gas_time = 0;
   std::vector<double> porosity, previous_porosity, pressure, velocity_x, velocity_y, velocity_z;
+  std::vector<double> turbulent_kinetic_energy, turbulent_dissipation;  // k-epsilon only, else empty
   std::vector<double> external_force;  // n x 3: the force the DEM holds until the next coupling
   CouplingMeasurement last;            // the last gas step's measurements, reported until the next
 };

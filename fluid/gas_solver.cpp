@@ -14,6 +14,7 @@ using gas_detail::face_porosity;
 using gas_detail::flux_divergence;
 using gas_detail::FaceTriple;
 using gas_detail::shifted_face_value;
+using gas_detail::variable_viscous_term;
 
 namespace gas_detail {
 // A reproducible dot product (the same bits on any thread count).
@@ -44,6 +45,9 @@ GasSolver<ExecSpace>::GasSolver(const GasParameters& params) : params_(params) {
   stencil_ = Kokkos::View<double* [6], memory_space>("gas.poisson_stencil", n);
   neighbor_ = Kokkos::View<int* [6], memory_space>("gas.poisson_neighbors", n);
   build_poisson_neighbors();
+  if (params_.k_epsilon)
+    turbulence_ = std::make_shared<KEpsilonModel<ExecSpace>>(g, params_.density, params_.viscosity, params_.dt,
+                                                             params_.superficial_velocity, params_.turbulence);
   line_d_ = CellView("gas.line_d", n);
   for (int d = 0; d < 3; ++d) {
     const int nf = g.num_faces(d);
@@ -97,6 +101,7 @@ void GasSolver<ExecSpace>::initialize(CellView porosity) {
         const double e = face_porosity(g, eps, 2, c);
         w(f) = e > 0 ? U / e : 0.0;
       });
+  if (turbulence_) turbulence_->initialize();
   time_ = 0;
   steps_ = 0;
   have_previous_ = false;
@@ -146,6 +151,10 @@ void GasSolver<ExecSpace>::predict_velocity() {
   const double gravity[3] = {params_.gravity.x, params_.gravity.y, params_.gravity.z};
   const FaceTriple<Kokkos::View<double*, memory_space>> vel{u_[0], u_[1], u_[2]};
   const auto eps = eps_, eps_prev = eps_prev_;
+  const bool turbulent = static_cast<bool>(turbulence_);
+  const CellView mu_t = turbulent ? turbulence_->turbulent_viscosity() : CellView();
+  const CellView k_t = turbulent ? turbulence_->kinetic_energy() : CellView();
+  const gas_detail::LogLawWall wall = turbulent ? turbulence_->wall_law() : gas_detail::LogLawWall{};
   for (int d = 0; d < 3; ++d) {
     const auto ud = u_[d];
     const auto uh = u_hat_[d];
@@ -174,15 +183,19 @@ void GasSolver<ExecSpace>::predict_velocity() {
           double advection = 0, laplacian = 0;
           for (int e = 0; e < 3; ++e) {
             const double he = g.spacing(e);
-            const double lower = shifted_face_value(g, ud, d, c, e, -1);
-            const double upper = shifted_face_value(g, ud, d, c, e, +1);
             advection += (momentum_flux(g, eps_prev, vel, d, c, e, +1) - momentum_flux(g, eps_prev, vel, d, c, e, -1)) / he;
-            laplacian += (upper - 2 * phi + lower) / (he * he);
+            if (!turbulent) {
+              const double lower = shifted_face_value(g, ud, d, c, e, -1);
+              const double upper = shifted_face_value(g, ud, d, c, e, +1);
+              laplacian += (upper - 2 * phi + lower) / (he * he);
+            }
           }
+          const double viscous =
+              turbulent ? eps_f * variable_viscous_term(g, ud, mu_t, k_t, wall, mu, d, c) : mu * eps_f * laplacian;
           // Conservative form: d(rho eps u)/dt + div(rho eps u u), fluxes with the old porosity.
           const double inertia = rho * eps_f / dt;
           const double denominator = inertia + drag(f);
-          uh(f) = (rho * eps_old / dt * phi - rho * advection + mu * eps_f * laplacian + source(f) + rho * eps_f * g_d) /
+          uh(f) = (rho * eps_old / dt * phi - rho * advection + viscous + source(f) + rho * eps_f * g_d) /
                   denominator;
           a(f) = (1 - solid(f)) / denominator;
           kf(f) = eps_f * a(f) / (hd * hd);
@@ -403,6 +416,7 @@ GasStepReport GasSolver<ExecSpace>::step(CellView porosity, CellView solid_fract
   const int iterations = solve_pressure(relative);
   correct_velocity();
   GasStepReport report = measure();
+  if (turbulence_) report.turbulence = turbulence_->advance(eps_prev_, eps_, u_);
   report.cg_iterations = iterations;
   report.cg_relative_residual = relative;
   report.cg_converged = relative <= params_.cg_tolerance;

@@ -2,10 +2,11 @@
 // The locally averaged gas equations (MODEL.md 5, seed eq. 3-4) on the staggered grid, in the same
 // execution space as the particles:
 //   d(eps)/dt + div(eps u) = 0
-//   d(rho eps u)/dt + div(rho eps u u) = -(1 - s) grad p - (B u - S) + mu eps lap u + rho eps g
+//   d(rho eps u)/dt + div(rho eps u u) = -(1 - s) grad p - (B u - S) + eps div(mu_e grad u) + rho eps g
 // where u is the interstitial velocity, B [kg/(m^3 s)] and S [N/m^3] are the particles' drag
 // coefficient and source per unit volume and s their solid fraction, all moved to the faces by
 // the adjoint of the interpolation the particles read the gas with (fluid/particle_gas_coupling.hpp),
+// mu_e the gas viscosity, or mu + mu_t from the optional k-epsilon model (fluid/k_epsilon.hpp),
 // so the force the gas feels is exactly minus the sum of the particle-fluid forces. Advection is
 // in conservative (flux) form, so the gas's own momentum is conserved too.
 //
@@ -18,10 +19,12 @@
 // Boundaries: superficial velocity U at the distributor (z = lo: eps u_z = U, no slip across it),
 // fixed pressure p = 0 at the open top (zero-gradient velocity), no-slip side walls, periodic in y.
 #include <Kokkos_Core.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "fluid/gas_grid.hpp"
+#include "fluid/k_epsilon.hpp"
 
 namespace fluidize {
 
@@ -34,6 +37,8 @@ struct GasParameters {
   double dt = 0;               // gas time step [s]
   double cg_tolerance = 1e-10;  // relative residual of the pressure solve
   int cg_max_iterations = 10000;
+  bool k_epsilon = false;            // laminar viscosity unless set: then mu + mu_t (fluid/k_epsilon.hpp)
+  KEpsilonParameters turbulence;
 };
 
 struct GasStepReport {
@@ -42,6 +47,7 @@ struct GasStepReport {
   bool cg_converged = true;
   double continuity_residual = 0;  // max |d(eps)/dt + div(eps u)| over cells [1/s]
   double max_cfl = 0;              // max |u| dt / h over faces
+  TurbulenceReport turbulence;     // zeros when laminar
 };
 
 template <class ExecSpace>
@@ -87,6 +93,8 @@ class GasSolver {
     have_previous_ = have_previous_porosity;
   }
   CellView previous_porosity() const { return eps_prev_; }
+  // The k-epsilon model of a turbulent run, nullptr when laminar.
+  KEpsilonModel<ExecSpace>* turbulence() const { return turbulence_.get(); }
 
   // Phases of step(), public only because nvcc allows no device lambda in a private member.
   void face_coefficients(CellView solid_fraction, CellView drag_coefficient, CellVecView drag_source);
@@ -107,6 +115,7 @@ class GasSolver {
   CellView rhs_, diag_, r_, z_, dir_, q_, line_c_, line_d_;
   Kokkos::View<double* [6], memory_space> stencil_;  // face coefficients per cell: -x, +x, -y, +y, -z, +z
   Kokkos::View<int* [6], memory_space> neighbor_;    // the cell across each of them, or -1
+  std::shared_ptr<KEpsilonModel<ExecSpace>> turbulence_;
   double time_ = 0;
   long long steps_ = 0;
   bool have_previous_ = false;

@@ -4,6 +4,7 @@
 // fluxes through the control volume around a face.
 #include <Kokkos_Core.hpp>
 
+#include "core/kokkos_compat.hpp"
 #include "fluid/gas_grid.hpp"
 
 namespace fluidize::gas_detail {
@@ -115,6 +116,61 @@ KOKKOS_INLINE_FUNCTION double momentum_flux(const GasGrid& g, const E& eps, cons
   }
   const double upwind = step > 0 ? (mass > 0 ? phi : neighbor) : (mass > 0 ? neighbor : phi);
   return mass * upwind;
+}
+
+// The wall shear stress of the standard (Launder-Spalding) wall function: the log law
+// u_p / u_tau = ln(E y*) / kappa with u_tau = C_mu^(1/4) k_p^(1/2) beyond y* = 11.225, the viscous
+// sublayer mu u_p / y_p below it. Sign of u_p, magnitude tau_w [Pa].
+struct LogLawWall {
+  bool enabled = true;  // false: no-slip with mu + mu_t, as at any other no-slip face
+  double density = 1.205, viscosity = 1.8e-5, c_mu_quarter = 0.5477, kappa = 0.41, e_constant = 9.793;
+  KOKKOS_INLINE_FUNCTION double friction_velocity(double k_p) const { return c_mu_quarter * kx::sqrt(k_p); }
+  KOKKOS_INLINE_FUNCTION double shear(double u_p, double k_p, double y_p) const {
+    const double u_tau = friction_velocity(k_p);
+    const double y_star = density * u_tau * y_p / viscosity;
+    if (y_star <= 11.225) return viscosity * u_p / y_p;
+    return density * u_tau * kappa * u_p / kx::log(e_constant * y_star);
+  }
+};
+
+// The viscous term div(mu_e grad u_d) at the interior d-face c for a viscosity mu + mu_t(x) with
+// mu_t at cell centres: each side's flux carries the viscosity where it is taken, the cell's
+// between two d-faces along d, the mean of the (up to) four cells around the edge across e. With
+// mu_t = 0 it is mu times the Laplacian of shifted_face_value's stencil. Across a side wall the
+// shear is the wall function's (k: the turbulent kinetic energy at cell centres).
+template <class V, class C>
+KOKKOS_INLINE_FUNCTION double variable_viscous_term(const GasGrid& g, const V& ud, const C& mu_t, const C& k,
+                                                    const LogLawWall& wall, double mu, int d, const int c[3]) {
+  const double phi = ud(g.face(d, c[0], c[1], c[2]));
+  int below[3] = {c[0], c[1], c[2]};
+  below[d] = g.cell_below_face(d, c[d]);
+  const int cell_below = g.cell(below[0], below[1], below[2]), cell_above = g.cell(c[0], c[1], c[2]);
+  const double face_mu_t = 0.5 * (mu_t(cell_below) + mu_t(cell_above));
+  double term = 0;
+  for (int e = 0; e < 3; ++e) {
+    const double he = g.spacing(e);
+    for (int step = -1; step <= 1; step += 2) {
+      double side_mu_t = face_mu_t;
+      if (e == d) {
+        side_mu_t = mu_t(step < 0 ? cell_below : cell_above);
+      } else {
+        const int m = g.neighbor_index(e, c[e], step);
+        if (m >= 0) {
+          int lo[3] = {below[0], below[1], below[2]}, hi[3] = {c[0], c[1], c[2]};
+          lo[e] = m;
+          hi[e] = m;
+          side_mu_t = 0.5 * (face_mu_t + 0.5 * (mu_t(g.cell(lo[0], lo[1], lo[2])) + mu_t(g.cell(hi[0], hi[1], hi[2]))));
+        } else if (e != 2 && wall.enabled) {  // a side wall: the log law, half a cell from the face
+          const double k_p = 0.5 * (k(cell_below) + k(cell_above));
+          term -= wall.shear(phi, k_p, 0.5 * he) / he;
+          continue;
+        }
+      }
+      const double neighbor = shifted_face_value(g, ud, d, c, e, step);
+      term += (mu + side_mu_t) * (neighbor - phi) / (he * he);
+    }
+  }
+  return term;
 }
 
 }  // namespace fluidize::gas_detail

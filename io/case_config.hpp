@@ -89,6 +89,9 @@ struct GasConfig {
   std::string start = "after_settling";         // or "immediately"
   double probe_height = 0;          // upper plane of the pressure drop [m]; 0: 0.9 x domain.height
   double pressure_tolerance = 1e-10;  // relative residual of the pressure solve
+  std::string turbulence = "laminar";  // or "k_epsilon": the seed's effective viscosity
+  double inlet_turbulence_intensity = 0.05;  // k-epsilon: r.m.s. fluctuation / U at the distributor
+  double inlet_length_scale = 0;            // k-epsilon: [m]; 0: 0.07 x domain.width
 };
 
 struct CaseConfig {

@@ -506,6 +506,17 @@ GasConfig read_gas(const Section& s, bool present) {
   }
   s.read("probe_height", g.probe_height, non_negative());
   s.read("pressure_tolerance", g.pressure_tolerance, strictly_between(0, 1e-3));
+  if (auto f = s.get("turbulence")) {
+    g.turbulence = f->text();
+    if (g.turbulence != "laminar" && g.turbulence != "k_epsilon")
+      s.fail("turbulence", "must be laminar (the gas viscosity) or k_epsilon (the seed's effective viscosity), got '" +
+                               g.turbulence + "'");
+  }
+  const bool has_intensity = s.read("inlet_turbulence_intensity", g.inlet_turbulence_intensity, above_up_to(0, 1));
+  const bool has_length = s.read("inlet_length_scale", g.inlet_length_scale, positive());
+  if ((has_intensity || has_length) && g.turbulence != "k_epsilon")
+    s.fail(has_intensity ? "inlet_turbulence_intensity" : "inlet_length_scale",
+           "only applies with gas.turbulence: k_epsilon (the case is laminar)");
   return g;
 }
 
@@ -535,7 +546,8 @@ CaseConfig read_case(const std::string& source, const YAML::Node& root) {
   c.cohesion =
       read_cohesion(top.child("cohesion", {"h_min", "h_max", "cutoff_weight_fraction", "walls"}));
   c.gas = read_gas(top.child("gas", {"density", "viscosity", "superficial_velocity", "cells", "dem_steps_per_gas_step",
-                                     "drag_law", "start", "probe_height", "pressure_tolerance"}),
+                                     "drag_law", "start", "probe_height", "pressure_tolerance", "turbulence",
+                                     "inlet_turbulence_intensity", "inlet_length_scale"}),
                    top.has("gas"));
   return c;
 }

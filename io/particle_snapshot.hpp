@@ -16,6 +16,8 @@ struct GasSnapshotFields {
   std::vector<double> porosity;   // n cells
   std::vector<double> pressure;   // n cells [Pa]
   std::vector<double> velocity;   // 3 per cell: interstitial gas velocity at the centre [m/s]
+  // k-epsilon runs only (empty otherwise): k [m^2/s^2] and mu_t [Pa s] per cell.
+  std::vector<double> turbulent_kinetic_energy, turbulent_viscosity;
   std::size_t cells() const { return static_cast<std::size_t>(nx) * ny * nz; }
 };
 
@@ -69,6 +71,7 @@ class SnapshotWriter {
     int gas_cells[3] = {0, 0, 0};
     double gas_origin[3] = {0, 0, 0};
     double gas_spacing[3] = {0, 0, 0};
+    bool gas_turbulence = false;  // the file holds k and mu_t
   };
   SnapshotWriter(std::string directory, std::vector<Entry> entries);
   void write_xdmf() const;

@@ -92,6 +92,10 @@ void validate(const ParticleSnapshot& s) {
   if (s.gas.porosity.size() != cells || s.gas.pressure.size() != cells || s.gas.velocity.size() != 3 * cells)
     throw std::invalid_argument("ParticleSnapshot: the gas arrays do not match the gas grid's " + std::to_string(cells) +
                                 " cells");
+  const std::size_t k = s.gas.turbulent_kinetic_energy.size(), mu_t = s.gas.turbulent_viscosity.size();
+  if ((k != 0 || mu_t != 0) && (k != cells || mu_t != cells))
+    throw std::invalid_argument("ParticleSnapshot: the turbulence arrays do not match the gas grid's " +
+                                std::to_string(cells) + " cells");
 }
 
 Quat particle_rotation(const ParticleSnapshot& s, std::size_t i) {
@@ -148,6 +152,10 @@ void write_snapshot_file(const std::string& path, const ParticleSnapshot& s) {
     file.write_dataset("gas_porosity", {nz, ny, nx}, g.porosity.data());
     file.write_dataset("gas_pressure", {nz, ny, nx}, g.pressure.data());
     file.write_dataset("gas_velocity", {nz, ny, nx, 3}, g.velocity.data());
+    if (!g.turbulent_kinetic_energy.empty()) {
+      file.write_dataset("gas_turbulent_kinetic_energy", {nz, ny, nx}, g.turbulent_kinetic_energy.data());
+      file.write_dataset("gas_turbulent_viscosity", {nz, ny, nx}, g.turbulent_viscosity.data());
+    }
     const long long dims[3] = {g.nx, g.ny, g.nz};
     file.write_dataset("gas_grid_cells", {3}, dims);
     file.write_dataset("gas_grid_origin", {3}, g.origin);
@@ -225,6 +233,7 @@ SnapshotWriter SnapshotWriter::resume(std::string directory, double time) {
           entry.gas_origin[k] = origin.at(k);
           entry.gas_spacing[k] = spacing.at(k);
         }
+        entry.gas_turbulence = file.has_child("gas_turbulent_kinetic_energy");
       }
     }
     if (entry.time <= time) {
@@ -258,6 +267,7 @@ void SnapshotWriter::write(const ParticleSnapshot& snapshot) {
   entry.gas_cells[0] = snapshot.gas.nx;
   entry.gas_cells[1] = snapshot.gas.ny;
   entry.gas_cells[2] = snapshot.gas.nz;
+  entry.gas_turbulence = !snapshot.gas.turbulent_kinetic_energy.empty();
   for (int k = 0; k < 3; ++k) {
     entry.gas_origin[k] = snapshot.gas.origin[k];
     entry.gas_spacing[k] = snapshot.gas.spacing[k];
@@ -310,8 +320,9 @@ void SnapshotWriter::write_xdmf() const {
           << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
           << e.gas_spacing[2] << ' ' << e.gas_spacing[1] << ' ' << e.gas_spacing[0] << "</DataItem>\n"
           << "        </Geometry>\n";
-      const char* fields[3] = {"gas_porosity", "gas_pressure", "gas_velocity"};
-      for (int k = 0; k < 3; ++k) {
+      const char* fields[5] = {"gas_porosity", "gas_pressure", "gas_velocity", "gas_turbulent_kinetic_energy",
+                               "gas_turbulent_viscosity"};
+      for (int k = 0; k < (e.gas_turbulence ? 5 : 3); ++k) {
         out << "        <Attribute Name=\"" << fields[k] + 4 << "\" AttributeType=\"" << (k == 2 ? "Vector" : "Scalar")
             << "\" Center=\"Cell\">\n"
             << "          " << data_item(file, fields[k], cells, k == 2 ? 3 : 1, "Float", 8) << "\n"

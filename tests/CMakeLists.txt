@@ -18,6 +18,7 @@ fluidize_add_test(test_vdw_figures SOURCES test_vdw_figures.cpp ${PROJECT_SOURCE
 fluidize_add_test(test_packing_setup SOURCES test_packing_setup.cpp LIBS fluidize_dem)
 fluidize_add_test(test_drag_laws SOURCES test_drag_laws.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_gas_column SOURCES test_gas_column.cpp LIBS fluidize_fluid)
+fluidize_add_test(test_k_epsilon SOURCES test_k_epsilon.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_gas_coupling SOURCES test_gas_coupling.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_cfd_dem SOURCES test_cfd_dem.cpp LIBS fluidize_cfd_dem)
 
@@ -68,13 +69,18 @@ foreach(mode threads restart)
   set_tests_properties(cli_run_identical_cohesive_${mode} PROPERTIES PROCESSORS 2)
 endforeach()
 # The same for a coupled gas-particle run; the restart splits a gas step's DEM sub-steps.
-set(_tiny_gas "${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-gas.yaml")
-foreach(mode threads restart)
-  add_test(NAME cli_gas_run_identical_${mode}
-           COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize> -DCOMPARE=$<TARGET_FILE:compare_checkpoints>
-                   -DCASE=${_tiny_gas} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_gas_${mode} -DSTEPS=3010 -DMODE=${mode}
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_compare.cmake")
-  set_tests_properties(cli_gas_run_identical_${mode} PROPERTIES PROCESSORS 2)
+# And with the k-epsilon model, whose k and e travel in the checkpoint.
+foreach(gas_case tiny-gas tiny-gas-k-epsilon)
+  string(REPLACE "tiny-gas" "cli_gas" _name "${gas_case}")
+  string(REPLACE "-" "_" _name "${_name}")
+  foreach(mode threads restart)
+    add_test(NAME ${_name}_run_identical_${mode}
+             COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize> -DCOMPARE=$<TARGET_FILE:compare_checkpoints>
+                     -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/${gas_case}.yaml
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${_name}_${mode} -DSTEPS=3010 -DMODE=${mode}
+                     -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_compare.cmake")
+    set_tests_properties(${_name}_run_identical_${mode} PROPERTIES PROCESSORS 2)
+  endforeach()
 endforeach()
 add_test(NAME cli_run_bad_case COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
          "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-unknown-key.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_bad"

@@ -554,6 +554,26 @@ TEST(CaseFile, GasSectionIsReadAndChecked) {
   EXPECT_ERROR(gas + "  viscosty: 1e-5\n", "case.yaml: gas.viscosty: unknown key (did you mean 'viscosity'?)");
 }
 
+TEST(CaseFile, GasTurbulenceKeysAreReadAndChecked) {
+  const std::string gas = kMinimal + "gas:\n  cells: [4, 1, 40]\n  superficial_velocity: 0.5\n";
+  EXPECT_EQ(parse_case(gas, "x").gas.turbulence, "laminar");
+  const CaseConfig c = parse_case(
+      gas + "  turbulence: k_epsilon\n  inlet_turbulence_intensity: 0.1\n  inlet_length_scale: 0.002\n", "x");
+  EXPECT_EQ(c.gas.turbulence, "k_epsilon");
+  EXPECT_EQ(c.gas.inlet_turbulence_intensity, 0.1);
+  EXPECT_EQ(c.gas.inlet_length_scale, 0.002);
+  EXPECT_ERROR(gas + "  turbulence: les\n",
+               "case.yaml: gas.turbulence: must be laminar (the gas viscosity) or k_epsilon (the seed's effective "
+               "viscosity), got 'les'");
+  EXPECT_ERROR(gas + "  turbulence: k_epsilon\n  inlet_turbulence_intensity: 0\n",
+               "case.yaml: gas.inlet_turbulence_intensity: must be > 0 and <= 1, got 0");
+  EXPECT_ERROR(gas + "  turbulence: k_epsilon\n  inlet_length_scale: -1\n",
+               "case.yaml: gas.inlet_length_scale: must be positive, got -1");
+  EXPECT_ERROR(gas + "  inlet_turbulence_intensity: 0.1\n",
+               "case.yaml: gas.inlet_turbulence_intensity: only applies with gas.turbulence: k_epsilon (the case is "
+               "laminar)");
+}
+
 // Every prefix of a full file either parses or is a CaseFileError: no crash, no other exception.
 TEST(CaseFile, TruncatedFilesNeverCrash) {
   const std::string text =
