@@ -78,8 +78,10 @@ std::optional<CouplingSettings> coupling_for(const CaseConfig& c, const DemParam
   if (grid.ny > 1) inverse_h2 += 1 / (grid.h.y * grid.h.y);
   const double viscous_limit = 0.25 / (nu * inverse_h2);
   const double h_min = std::min(grid.h.x, grid.h.z);
-  const double advective_limit = g.superficial_velocity > 0 ? 0.5 * h_min * 0.3 / g.superficial_velocity
-                                                            : std::numeric_limits<double>::infinity();
+  double fastest = g.superficial_velocity;
+  for (double v : g.sweep_velocities) fastest = std::max(fastest, v);
+  const double advective_limit =
+      fastest > 0 ? 0.5 * h_min * 0.3 / fastest : std::numeric_limits<double>::infinity();
   const double limit = std::min(viscous_limit, advective_limit);
   if (s.gas.dt > limit) {
     std::ostringstream os;
@@ -89,6 +91,13 @@ std::optional<CouplingSettings> coupling_for(const CaseConfig& c, const DemParam
        << " DEM steps per gas step";
     throw CaseFileError(os.str());
   }
+  for (double hold : g.sweep_hold_times)
+    if (hold < 2 * s.gas.dt) {
+      std::ostringstream os;
+      os << source << ": gas.sweep.hold_time: " << hold << " s is shorter than two gas steps (" << 2 * s.gas.dt
+         << " s); each velocity must be held long enough to average over";
+      throw CaseFileError(os.str());
+    }
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/backends.hpp"
+#include "fluid/sphericity.hpp"
 
 namespace fluidize {
 
@@ -73,9 +74,52 @@ std::string gas_guard_failure(const CouplingMeasurement& m) {
   return os.str();
 }
 
+double ergun_pressure_drop(double U, double eps, double H, double d, double density, double viscosity) {
+  const double solid = 1 - eps, e3 = eps * eps * eps;
+  return H * (150 * viscosity * U * solid * solid / (e3 * d * d) + 1.75 * density * U * U * solid / (e3 * d));
+}
+
+namespace {
+
+// Mean and standard deviation of the samples of one level over the second half of its time.
+struct LevelAverage {
+  double time_from = 0, pressure_drop = 0, pressure_drop_std = 0, bed_height = 0, bed_porosity = 0;
+  int samples = 0;
+};
+
+LevelAverage average_level(const GasPhaseRecord& r, int level) {
+  LevelAverage a;
+  double t0 = 0, t1 = 0;
+  bool any = false;
+  for (std::size_t k = 0; k < r.sample_time.size(); ++k)
+    if (static_cast<int>(r.sample_level[k]) == level) {
+      if (!any) t0 = r.sample_time[k];
+      t1 = r.sample_time[k];
+      any = true;
+    }
+  if (!any) return a;
+  a.time_from = 0.5 * (t0 + t1);
+  double sum2 = 0;
+  for (std::size_t k = 0; k < r.sample_time.size(); ++k)
+    if (static_cast<int>(r.sample_level[k]) == level && r.sample_time[k] >= a.time_from) {
+      a.pressure_drop += r.sample_pressure_drop[k];
+      sum2 += r.sample_pressure_drop[k] * r.sample_pressure_drop[k];
+      a.bed_height += r.sample_bed_height[k];
+      a.bed_porosity += r.sample_bed_porosity[k];
+      ++a.samples;
+    }
+  a.pressure_drop /= a.samples;
+  a.bed_height /= a.samples;
+  a.bed_porosity /= a.samples;
+  a.pressure_drop_std = std::sqrt(std::fmax(0.0, sum2 / a.samples - a.pressure_drop * a.pressure_drop));
+  return a;
+}
+
+}  // namespace
+
 template <class ExecSpace>
 JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDemCoupler<ExecSpace>& coupler,
-                       const GasPhaseRecord& r) {
+                       const GasPhaseRecord& r, const GasSweep& sweep) {
   JsonObject g;
   const GasGrid& grid = coupler.gas().grid();
   g.set("superficial_velocity_m_s", c.gas.superficial_velocity).set("drag_law", c.gas.drag_law)
@@ -107,12 +151,41 @@ JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDem
         .set("continuity_residual_per_s", m.step.continuity_residual)
         .set("momentum_imbalance", m.momentum_imbalance);
   }
+  if (sweep.active() && r.active) {
+    // Ergun's diameter: the sphere-equivalent diameter times the sphericity, for one kind only.
+    double ergun_d = 0;
+    if (pc.shapes.size() == 1) {
+      const Shape& s = pc.shapes[0];
+      const bool spheroid = s.semi_axes.x == s.semi_axes.y;
+      ergun_d = spheroid ? s.equivalent_diameter * spheroid_sphericity(s.semi_axes.x, s.semi_axes.z) : 0.0;
+    }
+    std::vector<JsonObject> levels;
+    for (int j = 0; j < static_cast<int>(sweep.velocities.size()); ++j) {
+      const LevelAverage a = average_level(r, j);
+      if (a.samples == 0) break;  // not reached (the run stopped early)
+      JsonObject level;
+      const double U = sweep.velocities[j];
+      level.set("superficial_velocity_m_s", U)
+          .set("hold_time_s", sweep.steps_of_level(j) * coupler.gas().parameters().dt)
+          .set("averaged_from_s", a.time_from).set("samples", a.samples)
+          .set("mean_pressure_drop_dynamic_Pa", a.pressure_drop).set("pressure_drop_std_Pa", a.pressure_drop_std)
+          .set("pressure_drop_over_bed_weight", buoyant_weight > 0 ? a.pressure_drop * area / buoyant_weight : 0.0)
+          .set("bed_height_m", a.bed_height).set("bed_porosity", a.bed_porosity);
+      if (ergun_d > 0) {
+        const double ergun =
+            ergun_pressure_drop(U, a.bed_porosity, a.bed_height, ergun_d, c.gas.density, c.gas.viscosity);
+        level.set("ergun_pressure_drop_Pa", ergun).set("pressure_drop_over_ergun", ergun > 0 ? a.pressure_drop / ergun : 0.0);
+      }
+      levels.push_back(level);
+    }
+    g.set("sweep", levels);
+  }
   return g;
 }
 
 #define FLUIDIZE_INSTANTIATE(Space)                                                                   \
   template JsonObject gas_summary<Space>(const CaseConfig&, const PreparedCase&, const CfdDemCoupler<Space>&, \
-                                         const GasPhaseRecord&);
+                                         const GasPhaseRecord&, const GasSweep&);
 FLUIDIZE_FOR_EACH_BACKEND(FLUIDIZE_INSTANTIATE)
 #undef FLUIDIZE_INSTANTIATE
 

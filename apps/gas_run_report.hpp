@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "apps/case_setup.hpp"
+#include "apps/gas_sweep.hpp"
 #include "apps/gas_state_io.hpp"
 #include "io/json_writer.hpp"
 
@@ -23,9 +24,15 @@ std::vector<double> gas_row(bool active, bool turbulent, double superficial_velo
 std::string gas_guard_failure(const CouplingMeasurement& m);
 
 // The `gas` object of summary.json: settings, the last gas step, and the dynamic pressure drop
-// averaged over the second half of the gas phase against the bed's buoyant weight per area.
+// averaged over the second half of the gas phase against the bed's buoyant weight per area; with
+// a sweep, the same per velocity level (`sweep`: the pressure drop curve) beside Ergun's fixed-bed
+// prediction at the level's bed height and porosity.
 template <class ExecSpace>
 JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDemCoupler<ExecSpace>& coupler,
-                       const GasPhaseRecord& record);
+                       const GasPhaseRecord& record, const GasSweep& sweep);
+
+// Ergun's pressure drop [Pa] across a fixed bed of height H [m] and porosity eps of particles of
+// diameter d [m] (the sphere-equivalent diameter times the sphericity) at superficial velocity U.
+double ergun_pressure_drop(double U, double eps, double H, double d, double density, double viscosity);
 
 }  // namespace fluidize

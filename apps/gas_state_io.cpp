@@ -29,9 +29,12 @@ void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseReco
                                            m.step.cg_relative_residual, double(m.step.cg_converged),
                                            m.step.continuity_residual, m.step.max_cfl,
                                            m.step.turbulence.max_viscosity_ratio,
-                                           double(m.step.turbulence.limited_cells)};
+                                           double(m.step.turbulence.limited_cells), m.superficial_velocity};
   c.real_arrays["gas_sample_time"] = record.sample_time;
   c.real_arrays["gas_sample_pressure_drop"] = record.sample_pressure_drop;
+  c.real_arrays["gas_sample_bed_height"] = record.sample_bed_height;
+  c.real_arrays["gas_sample_bed_porosity"] = record.sample_bed_porosity;
+  c.real_arrays["gas_sample_level"] = record.sample_level;
 }
 
 
@@ -55,7 +58,7 @@ bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& r
     s.turbulent_dissipation = checkpoint_entry(c.real_arrays, "gas_turbulent_dissipation");
   }
   const std::vector<double>& v = checkpoint_entry(c.real_arrays, "gas_last_measurement");
-  if (v.size() != 14) throw std::runtime_error("checkpoint: gas_last_measurement has the wrong length");
+  if (v.size() != 15) throw std::runtime_error("checkpoint: gas_last_measurement has the wrong length");
   CouplingMeasurement& m = s.last;
   m.pressure_drop = v[0];
   m.pressure_drop_dynamic = v[1];
@@ -71,8 +74,12 @@ bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& r
   m.step.max_cfl = v[11];
   m.step.turbulence.max_viscosity_ratio = v[12];
   m.step.turbulence.limited_cells = static_cast<int>(v[13]);
+  m.superficial_velocity = v[14];
   record.sample_time = checkpoint_entry(c.real_arrays, "gas_sample_time");
   record.sample_pressure_drop = checkpoint_entry(c.real_arrays, "gas_sample_pressure_drop");
+  record.sample_bed_height = checkpoint_entry(c.real_arrays, "gas_sample_bed_height");
+  record.sample_bed_porosity = checkpoint_entry(c.real_arrays, "gas_sample_bed_porosity");
+  record.sample_level = checkpoint_entry(c.real_arrays, "gas_sample_level");
   return true;
 }
 

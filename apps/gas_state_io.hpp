@@ -14,7 +14,9 @@ struct GasPhaseRecord {
   bool active = false;
   long long start_step = 0;
   double start_time = 0;
-  std::vector<double> sample_time, sample_pressure_drop;  // every gas step since the start
+  // Every gas step since the start: time, dynamic pressure drop, bed height and porosity.
+  std::vector<double> sample_time, sample_pressure_drop, sample_bed_height, sample_bed_porosity;
+  std::vector<double> sample_level;  // the sweep level of each sample (0 without a sweep)
 };
 
 void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseRecord& record);

@@ -14,6 +14,7 @@
 #include "apps/case_setup.hpp"
 #include "apps/dem_checkpoint.hpp"
 #include "apps/gas_run_report.hpp"
+#include "apps/gas_sweep.hpp"
 #include "apps/gas_state_io.hpp"
 #include "apps/progress_line.hpp"
 #include "core/runtime_info.hpp"
@@ -117,6 +118,10 @@ int run_case(const RunOptions& opt) {
     return 2;
   }
   const bool with_gas = coupler.has_value();
+  const GasSweep sweep = with_gas && !config.gas.sweep_velocities.empty()
+                             ? GasSweep(config.gas.sweep_velocities, config.gas.sweep_hold_times,
+                                        coupler->gas().parameters().dt)
+                             : GasSweep();
   const bool turbulent = with_gas && config.gas.turbulence == "k_epsilon";
   const auto columns = timeseries_columns(with_gas, turbulent);
   const double dt = pc.params.dt;
@@ -148,7 +153,10 @@ int run_case(const RunOptions& opt) {
       }
       if (with_gas) {
         CouplingHostState gas_state;
-        if (read_gas_state(ck, gas_state, gas_record)) coupler->restore(gas_state);
+        if (read_gas_state(ck, gas_state, gas_record)) {
+          coupler->restore(gas_state);
+          if (sweep.active()) coupler->set_superficial_velocity(sweep.velocity_after(coupler->gas().steps()));
+        }
       }
       solver.restart_from(from_checkpoint(ck));
       series.emplace(TimeseriesWriter::resume((out / "timeseries.csv").string(), columns, solver.time()));
@@ -181,9 +189,9 @@ int run_case(const RunOptions& opt) {
     if (with_gas && gas_record.active) snap.gas = gas_snapshot(*coupler);
     snapshots->write(snap);
   };
-  const double U = with_gas ? config.gas.superficial_velocity : 0.0;
   auto row = [&](std::vector<double> values) {
     if (with_gas) {
+      const double U = coupler->last().superficial_velocity;
       const auto g = gas_row(gas_record.active, turbulent, U, coupler->last());
       values.insert(values.end(), g.begin(), g.end());
     }
@@ -225,12 +233,21 @@ int run_case(const RunOptions& opt) {
         gas_step = true;
         gas_record.sample_time.push_back(solver.time());
         gas_record.sample_pressure_drop.push_back(coupler->last().pressure_drop_dynamic);
+        gas_record.sample_bed_height.push_back(coupler->last().bed_height);
+        gas_record.sample_bed_porosity.push_back(coupler->last().bed_porosity);
+        gas_record.sample_level.push_back(sweep.active() ? sweep.level_of_step(coupler->gas().steps()) : 0);
         const std::string failure = gas_guard_failure(coupler->last());
         if (!failure.empty()) {
           std::ostringstream what;
           what << "run stopped at step " << step << " (t = " << solver.time() << " s): " << failure;
           stop_for_inspection(what.str());
           break;
+        }
+        const long long done = coupler->gas().steps();
+        if (sweep.level_boundary(done) && !sweep.finished(done)) {
+          coupler->set_superficial_velocity(sweep.velocity_after(done));
+          std::cerr << "fluidize: t = " << solver.time() << " s: sweep level " << sweep.level_after(done) + 1 << " of "
+                    << sweep.velocities.size() << ", U = " << sweep.velocity_after(done) << " m/s\n";
         }
       }
       const bool check_now = step % cad.check == 0 || step == cad.end || gas_step;
@@ -262,7 +279,8 @@ int run_case(const RunOptions& opt) {
           gas_record.active = true;
           gas_record.start_step = step;
           gas_record.start_time = solver.time();
-          std::cerr << "fluidize: bed settled at t = " << solver.time() << " s; gas on at U = " << U << " m/s\n";
+          std::cerr << "fluidize: bed settled at t = " << solver.time() << " s; gas on at U = "
+                    << coupler->gas().parameters().superficial_velocity << " m/s\n";
           write_snapshot_now();
         }
       }
@@ -270,6 +288,10 @@ int run_case(const RunOptions& opt) {
       if (cad.checkpoint && step % cad.checkpoint == 0) write_checkpoint_now(checkpoint_path);
       if (stop_signal) {
         status = stop_signal == SIGINT ? "interrupted_sigint" : "interrupted_sigterm";
+        break;
+      }
+      if (gas_step && sweep.finished(coupler->gas().steps())) {
+        status = "sweep_complete";
         break;
       }
       if (opt.max_steps >= 0 && step >= opt.max_steps) {
@@ -335,7 +357,7 @@ int run_case(const RunOptions& opt) {
     }
     summary.set("packing", pj);
   }
-  if (with_gas) summary.set("gas", gas_summary(config, pc, *coupler, gas_record));
+  if (with_gas) summary.set("gas", gas_summary(config, pc, *coupler, gas_record, sweep));
   JsonObject prov;
   prov.set("fluidize_version", info.fluidize_version).set("git_commit", info.git_commit)
       .set("kokkos_version", info.kokkos_version).set("execution_space", info.default_execution_space)

@@ -112,6 +112,7 @@ CouplingMeasurement CfdDemCoupler<ExecSpace>::measure() const {
   };
   const double z_distributor = g.lo.z + 0.5 * g.h.z;
   const double z_probe = std::fmax(settings_.probe_height, z_distributor);
+  m.superficial_velocity = gp.superficial_velocity;
   m.pressure_drop = layer[0] - pressure_at(z_probe);
   m.pressure_drop_dynamic = m.pressure_drop - gp.density * (-gp.gravity.z) * (z_probe - z_distributor);
   const CouplingTotals t = coupling_.totals(gas_);

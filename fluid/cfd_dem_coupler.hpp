@@ -21,6 +21,7 @@ struct CouplingSettings {
 
 // What is measured every gas step (timeseries.csv).
 struct CouplingMeasurement {
+  double superficial_velocity = 0;   // U at the distributor in this gas step [m/s]
   double pressure_drop = 0;          // p(bottom layer, the distributor's node) - p(probe plane) [Pa]
   double pressure_drop_dynamic = 0;  // the same less the gas's own hydrostatic head rho_f g dz [Pa]
   double gas_force_z = 0;            // vertical particle-fluid force on all particles [N]
@@ -63,6 +64,7 @@ class CfdDemCoupler {
   void restore(const CouplingHostState& state);
 
   const GasSolver<ExecSpace>& gas() const { return gas_; }
+  void set_superficial_velocity(double U) { gas_.set_superficial_velocity(U); }
   const ParticleGasCoupling<ExecSpace>& exchange() const { return coupling_; }
   const CouplingSettings& settings() const { return settings_; }
   double gas_seconds() const { return gas_seconds_; }

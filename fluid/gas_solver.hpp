@@ -84,6 +84,11 @@ class GasSolver {
   std::vector<double> layer_mean_pressures() const;
   // Superficial velocity eps u_z averaged over the faces of z-face layer m [m/s].
   double layer_superficial_velocity(int m) const;
+  // A new superficial velocity at the distributor from the next step on (a velocity sweep).
+  void set_superficial_velocity(double U) {
+    params_.superficial_velocity = U;
+    if (turbulence_) turbulence_->set_inlet_velocity(U);
+  }
   double time() const { return time_; }
   long long steps() const { return steps_; }
   // For a restart: the state a checkpoint holds.

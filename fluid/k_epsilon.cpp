@@ -105,9 +105,7 @@ KEpsilonModel<ExecSpace>::KEpsilonModel(const GasGrid& grid, double density, dou
   if (!(params_.inlet_intensity > 0) || !(params_.inlet_length_scale >= 0) || !(params_.viscosity_limit > 0))
     throw std::invalid_argument("KEpsilonModel: inlet intensity, length scale and viscosity limit must be positive");
   if (params_.inlet_length_scale == 0) params_.inlet_length_scale = 0.07 * grid_.nx * grid_.h.x;
-  const double l = params_.inlet_length_scale;
-  k_in_ = 1.5 * (params_.inlet_intensity * U_) * (params_.inlet_intensity * U_);
-  e_in_ = std::pow(params_.c_mu, 0.75) * std::pow(k_in_, 1.5) / l;
+  set_inlet_velocity(U_);
   // The predictor's explicit viscous term is stable for dt (mu + mu_t)/rho sum(2/h^2) <= 1 over the
   // axes with neighbours.
   double stiffness = 0;
@@ -121,6 +119,13 @@ KEpsilonModel<ExecSpace>::KEpsilonModel(const GasGrid& grid, double density, dou
   k_next_ = CellView("gas.turbulent_kinetic_energy_next", n);
   e_next_ = CellView("gas.turbulent_dissipation_next", n);
   strain_ = CellView("gas.strain_rate_squared", n);
+}
+
+template <class ExecSpace>
+void KEpsilonModel<ExecSpace>::set_inlet_velocity(double superficial_velocity) {
+  U_ = superficial_velocity;
+  k_in_ = 1.5 * (params_.inlet_intensity * U_) * (params_.inlet_intensity * U_);
+  e_in_ = std::pow(params_.c_mu, 0.75) * std::pow(k_in_, 1.5) / params_.inlet_length_scale;
 }
 
 template <class ExecSpace>

@@ -47,6 +47,8 @@ class KEpsilonModel {
 
   // k and e at their inlet values everywhere (mu_t from them).
   void initialize();
+  // A new superficial velocity at the distributor (a velocity sweep): new inlet k and e.
+  void set_inlet_velocity(double superficial_velocity);
   // One gas step: advect, diffuse and produce/destroy k and e with the velocity u of the new time
   // level and the porosities before and after the step; then update mu_t.
   TurbulenceReport advance(CellView porosity_old, CellView porosity_new, const FaceView velocity[3]);

@@ -82,7 +82,11 @@ struct GasConfig {
   bool enabled = false;             // true when the case has a gas section
   double density = 1.205;           // rho_f [kg/m^3] (air)
   double viscosity = 1.8e-5;        // mu_f [Pa s] (air)
-  double superficial_velocity = 0;  // U at the distributor [m/s]
+  double superficial_velocity = 0;  // U at the distributor [m/s] (the sweep's first level with a sweep)
+  // A gas velocity sweep: each velocity held for hold_time seconds of gas time, in order, and the
+  // run ends after the last (empty: one velocity, superficial_velocity, until end_time).
+  std::vector<double> sweep_velocities;
+  std::vector<double> sweep_hold_times;  // one per velocity (a single hold_time is repeated)
   int cells_x = 0, cells_y = 1, cells_z = 0;  // grid over width, thickness, height
   int dem_steps_per_gas_step = 50;  // DEM sub-steps per gas step
   std::string drag_law = "hoelzer_sommerfeld";  // or di_felice, ergun_wen_yu (spheres)

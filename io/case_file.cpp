@@ -217,6 +217,16 @@ class Field {
     return node_.Scalar();
   }
 
+  std::vector<double> numbers(const Range& each, std::size_t at_least) const {
+    if (!node_.IsSequence() || node_.size() < at_least)
+      fail("expected a list of at least " + std::to_string(at_least) + " numbers, got " +
+           (node_.IsSequence() ? "a list of " + std::to_string(node_.size()) + " items" : describe_node(node_)));
+    std::vector<double> v;
+    for (std::size_t k = 0; k < node_.size(); ++k)
+      v.push_back(Field(*source_, path_ + "[" + std::to_string(k) + "]", node_[k]).number(each));
+    return v;
+  }
+
   Vec3 vec3(const Range& each) const {
     if (!node_.IsSequence() || node_.size() != 3) {
       const std::string got =
@@ -479,6 +489,22 @@ GasConfig read_gas(const Section& s, bool present) {
   s.read("density", g.density, positive());
   s.read("viscosity", g.viscosity, positive());
   s.read("superficial_velocity", g.superficial_velocity, non_negative());
+  if (s.has("sweep")) {
+    const Section sweep = s.child("sweep", {"velocities", "hold_time"});
+    g.sweep_velocities = sweep.require("velocities", "the superficial velocities [m/s], in order").numbers(non_negative(), 1);
+    const Field hold = sweep.require("hold_time", "gas time each velocity is held [s], one for all or a list");
+    if (hold.node().IsSequence()) {
+      g.sweep_hold_times = hold.numbers(positive(), 1);
+      if (g.sweep_hold_times.size() != g.sweep_velocities.size())
+        sweep.fail("hold_time", "lists " + std::to_string(g.sweep_hold_times.size()) + " times for " +
+                                    std::to_string(g.sweep_velocities.size()) + " velocities");
+    } else {
+      g.sweep_hold_times.assign(g.sweep_velocities.size(), hold.number(positive()));
+    }
+    if (s.has("superficial_velocity"))
+      s.fail("superficial_velocity", "give either superficial_velocity or a sweep (whose first velocity it is), not both");
+    g.superficial_velocity = g.sweep_velocities.front();
+  }
   if (present) {
     const Field cells = s.require("cells", "[nx, ny, nz]: cells across width, thickness and height");
     const Vec3 n = cells.vec3(between(1, 1e6));
@@ -546,7 +572,7 @@ CaseConfig read_case(const std::string& source, const YAML::Node& root) {
   c.cohesion =
       read_cohesion(top.child("cohesion", {"h_min", "h_max", "cutoff_weight_fraction", "walls"}));
   c.gas = read_gas(top.child("gas", {"density", "viscosity", "superficial_velocity", "cells", "dem_steps_per_gas_step",
-                                     "drag_law", "start", "probe_height", "pressure_tolerance", "turbulence",
+                                     "drag_law", "start", "probe_height", "pressure_tolerance", "turbulence", "sweep",
                                      "inlet_turbulence_intensity", "inlet_length_scale"}),
                    top.has("gas"));
   return c;

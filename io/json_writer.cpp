@@ -71,6 +71,17 @@ JsonObject& JsonObject::set(const std::string& key, std::vector<std::string> val
   return set_literal(key, text + "]");
 }
 
+JsonObject& JsonObject::set(const std::string& key, const std::vector<JsonObject>& objects) {
+  std::string text = "[";
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    std::string one;
+    for (char ch : objects[k].dump(0))
+      if (ch != '\n') one += ch;  // strings are quoted with \n escaped, so only layout goes
+    text += (k == 0 ? "" : ", ") + one;
+  }
+  return set_literal(key, text + "]");
+}
+
 JsonObject& JsonObject::set_literal(const std::string& key, std::string literal) {
   return set_member({key, std::move(literal), nullptr});
 }

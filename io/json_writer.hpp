@@ -22,6 +22,8 @@ class JsonObject {
   JsonObject& set(const std::string& key, JsonObject value);
   JsonObject& set(const std::string& key, std::vector<double> values);
   JsonObject& set(const std::string& key, std::vector<std::string> values);
+  // An array of objects, each on one line.
+  JsonObject& set(const std::string& key, const std::vector<JsonObject>& objects);
   // Braced lists, set("axes", {1.0, 2.0}) and set("names", {"a", "b"}), would be ambiguous without these.
   JsonObject& set(const std::string& key, std::initializer_list<double> values) {
     return set(key, std::vector<double>(values));

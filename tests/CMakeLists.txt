@@ -19,6 +19,7 @@ fluidize_add_test(test_packing_setup SOURCES test_packing_setup.cpp LIBS fluidiz
 fluidize_add_test(test_drag_laws SOURCES test_drag_laws.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_gas_column SOURCES test_gas_column.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_k_epsilon SOURCES test_k_epsilon.cpp LIBS fluidize_fluid)
+fluidize_add_test(test_gas_sweep SOURCES test_gas_sweep.cpp LIBS fluidize_core)
 fluidize_add_test(test_gas_coupling SOURCES test_gas_coupling.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_cfd_dem SOURCES test_cfd_dem.cpp LIBS fluidize_cfd_dem)
 
@@ -69,8 +70,8 @@ foreach(mode threads restart)
   set_tests_properties(cli_run_identical_cohesive_${mode} PROPERTIES PROCESSORS 2)
 endforeach()
 # The same for a coupled gas-particle run; the restart splits a gas step's DEM sub-steps.
-# And with the k-epsilon model, whose k and e travel in the checkpoint.
-foreach(gas_case tiny-gas tiny-gas-k-epsilon)
+# And with the k-epsilon model, whose k and e travel in the checkpoint, and with a velocity sweep.
+foreach(gas_case tiny-gas tiny-gas-k-epsilon tiny-gas-sweep)
   string(REPLACE "tiny-gas" "cli_gas" _name "${gas_case}")
   string(REPLACE "-" "_" _name "${_name}")
   foreach(mode threads restart)
@@ -100,6 +101,21 @@ add_test(NAME cli_run_bad_gas_step COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FIL
          "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-gas-step.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_bad_gas_step"
          -DEXPECT_RC=2 "-DEXPECT_TEXT=gas.dem_steps_per_gas_step: the gas step .* exceeds the stable bound"
          -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
+add_test(NAME cli_run_bad_sweep COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
+         "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-sweep.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_bad_sweep"
+         -DEXPECT_RC=2 "-DEXPECT_TEXT=gas.sweep.hold_time: .* is shorter than two gas steps"
+         -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
+# The coarse-bed acceptance (about 16 minutes on 2 cores; OpenMP builds only, the sanitizer build
+# would take hours): the fixed bed follows Ergun, the bubbling bed carries its weight within 3 %.
+if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "openmp")
+  add_test(NAME acceptance_coarse_bed_pressure_curve
+           COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize>
+                   -DCASE=${PROJECT_SOURCE_DIR}/examples/coarse-bed-pressure-curve.yaml
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/acceptance_coarse_bed
+                   -DWEIGHT_LO=0.97 -DWEIGHT_HI=1.03 -DERGUN_LO=0.9 -DERGUN_HI=1.1
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/coarse_bed_acceptance.cmake")
+  set_tests_properties(acceptance_coarse_bed_pressure_curve PROPERTIES PROCESSORS 2 TIMEOUT 2700 LABELS acceptance)
+endif()
 add_test(NAME cli_run_missing_case COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
          "-DARGS=run;no-such-case.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_missing"
          -DEXPECT_RC=2 "-DEXPECT_TEXT=no-such-case.yaml" -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")

@@ -554,6 +554,29 @@ TEST(CaseFile, GasSectionIsReadAndChecked) {
   EXPECT_ERROR(gas + "  viscosty: 1e-5\n", "case.yaml: gas.viscosty: unknown key (did you mean 'viscosity'?)");
 }
 
+TEST(CaseFile, GasSweepIsReadAndChecked) {
+  const std::string gas = kMinimal + "gas:\n  cells: [4, 1, 40]\n";
+  const CaseConfig c = parse_case(gas + "  sweep:\n    velocities: [0.1, 0.3]\n    hold_time: 0.2\n", "x");
+  EXPECT_EQ(c.gas.sweep_velocities, (std::vector<double>{0.1, 0.3}));
+  EXPECT_EQ(c.gas.sweep_hold_times, (std::vector<double>{0.2, 0.2}));
+  EXPECT_EQ(c.gas.superficial_velocity, 0.1);
+  const CaseConfig d = parse_case(gas + "  sweep:\n    velocities: [0.1, 0.3]\n    hold_time: [0.1, 0.5]\n", "x");
+  EXPECT_EQ(d.gas.sweep_hold_times, (std::vector<double>{0.1, 0.5}));
+  EXPECT_ERROR(gas + "  sweep:\n    velocities: [0.1, 0.3]\n    hold_time: [0.1]\n",
+               "case.yaml: gas.sweep.hold_time: lists 1 times for 2 velocities");
+  EXPECT_ERROR(gas + "  sweep:\n    velocities: []\n    hold_time: 0.1\n",
+               "case.yaml: gas.sweep.velocities: expected a list of at least 1 numbers, got a list of 0 items");
+  EXPECT_ERROR(gas + "  sweep:\n    velocities: [0.1, -0.3]\n    hold_time: 0.1\n",
+               "case.yaml: gas.sweep.velocities[1]: must be >= 0, got -0.3");
+  EXPECT_ERROR(gas + "  sweep:\n    velocities: [0.1]\n", "case.yaml: gas.sweep.hold_time: required key missing (gas time "
+                                                           "each velocity is held [s], one for all or a list)");
+  EXPECT_ERROR(gas + "  superficial_velocity: 0.2\n  sweep:\n    velocities: [0.1]\n    hold_time: 0.1\n",
+               "case.yaml: gas.superficial_velocity: give either superficial_velocity or a sweep (whose first "
+               "velocity it is), not both");
+  EXPECT_ERROR(gas + "  sweep:\n    velocity: [0.1]\n    hold_time: 0.1\n",
+               "case.yaml: gas.sweep.velocity: unknown key (did you mean 'velocities'?)");
+}
+
 TEST(CaseFile, GasTurbulenceKeysAreReadAndChecked) {
   const std::string gas = kMinimal + "gas:\n  cells: [4, 1, 40]\n  superficial_velocity: 0.5\n";
   EXPECT_EQ(parse_case(gas, "x").gas.turbulence, "laminar");

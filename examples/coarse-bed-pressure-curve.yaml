@@ -1,0 +1,54 @@
+# The coarse-bed acceptance run of the gas coupling (tests/cli/coarse_bed_acceptance.cmake runs it
+# in CI): 6000 spheres of d_p = 1 mm poured into the seed's 60 d_p width (60 x 6 x 120 d_p,
+# periodic in y) and settled, then a gas velocity sweep on cells of 3 d_p with Ergun/Wen-Yu drag:
+# U = 0.1 and 0.2 m/s (below U_mf, about 0.36 m/s by Ergun at the bed's porosity: the fixed bed,
+# whose pressure drop must follow Ergun's curve) and 0.8 m/s (bubbling: the time-averaged dynamic
+# pressure drop must carry the bed's buoyant weight within 3 %). summary.json gas.sweep holds
+# each level's mean over the second half of its hold. About 16 minutes on 2 cores.
+name: coarse-bed-pressure-curve
+seed: 3
+
+particles:
+  - count: 6000
+    diameter: 1.0e-3        # [m]
+    aspect_ratio: 1.0
+    density: 1349.5         # [kg/m^3]
+
+material:
+  youngs_modulus: 1.0e7     # [Pa]
+  poisson_ratio: 0.3
+  friction: 0.3
+  normal_damping: 0.3
+  tangential_damping: 0.3
+
+domain:
+  width: 0.060              # 60 d_p
+  thickness: 0.006          # 6 d_p, periodic
+  height: 0.120             # 120 d_p, open at the top for the gas
+
+insertion:
+  region_bottom: 0.002
+
+settle:
+  min_time: 0.05
+  max_kinetic_energy_per_weight: 1.0e-5
+  max_velocity: 0.01        # [m/s]
+
+time:
+  end_time: 3.0             # [s]: a cap; the run ends when the sweep does
+
+output:
+  snapshot_interval: 0.5
+  timeseries_interval: 0.005
+  checkpoint_interval: 0.2
+  progress_interval: 10
+
+gas:
+  cells: [20, 1, 40]        # cells of 3 d_p, one across the thickness
+  sweep:
+    velocities: [0.1, 0.2, 0.8]   # [m/s]
+    hold_time: [0.06, 0.06, 1.2]  # [s] of gas time each
+  dem_steps_per_gas_step: 50
+  drag_law: ergun_wen_yu
+  start: after_settling
+  probe_height: 0.090       # [m], above the bed
