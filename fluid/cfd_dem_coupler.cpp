@@ -95,9 +95,10 @@ CouplingMeasurement CfdDemCoupler<ExecSpace>::measure() const {
   const GasGrid& g = gas_.grid();
   const GasParameters& gp = gas_.parameters();
   // Pressure at a height: layer means joined linearly, and the fixed p = 0 at the open top. The
-  // distributor's pressure is the bottom layer's: the first pressure node, where the discrete
-  // momentum balance of the gas begins (below it the floor's fixed inflow has no momentum
-  // equation; extrapolating to z = 0 would add half a cell of bed gradient no force balances).
+  // distributor's (z = 0) is the bottom layer's extrapolated by the first interior face's
+  // gradient: that face's momentum control volume reaches down to the distributor (it takes the
+  // bottom cells' particles, GasSolver::face_volume_factor), so over a steady bed
+  // A (p(0) - p(z)) = the gas force on the particles below z plus the gas's weight, exactly.
   const std::vector<double> layer = gas_.layer_mean_pressures();
   auto pressure_at = [&](double z) {
     const double t = (z - g.lo.z) / g.h.z - 0.5;  // in layer-centre units
@@ -110,10 +111,10 @@ CouplingMeasurement CfdDemCoupler<ExecSpace>::measure() const {
     const double w = t - k;
     return layer[k] * (1 - w) + layer[k + 1] * w;
   };
-  const double z_distributor = g.lo.z + 0.5 * g.h.z;
-  const double z_probe = std::fmax(settings_.probe_height, z_distributor);
+  const double z_distributor = g.lo.z;
+  const double z_probe = std::fmax(settings_.probe_height, z_distributor + 0.5 * g.h.z);
   m.superficial_velocity = gp.superficial_velocity;
-  m.pressure_drop = layer[0] - pressure_at(z_probe);
+  m.pressure_drop = 1.5 * layer[0] - 0.5 * layer[1] - pressure_at(z_probe);
   m.pressure_drop_dynamic = m.pressure_drop - gp.density * (-gp.gravity.z) * (z_probe - z_distributor);
   const CouplingTotals t = coupling_.totals(gas_);
   m.gas_force_z = t.on_particles.z;

@@ -22,7 +22,7 @@ struct CouplingSettings {
 // What is measured every gas step (timeseries.csv).
 struct CouplingMeasurement {
   double superficial_velocity = 0;   // U at the distributor in this gas step [m/s]
-  double pressure_drop = 0;          // p(bottom layer, the distributor's node) - p(probe plane) [Pa]
+  double pressure_drop = 0;          // p(distributor, z = 0) - p(probe plane) [Pa]
   double pressure_drop_dynamic = 0;  // the same less the gas's own hydrostatic head rho_f g dz [Pa]
   double gas_force_z = 0;            // vertical particle-fluid force on all particles [N]
   double drag_force_z = 0;           // its drag part [N]

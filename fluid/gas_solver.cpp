@@ -59,6 +59,7 @@ GasSolver<ExecSpace>::GasSolver(const GasParameters& params) : params_(params) {
     solid_face_[d] = Kokkos::View<double*, memory_space>("gas.face_solid_fraction", nf);
     drag_face_[d] = Kokkos::View<double*, memory_space>("gas.face_drag_coefficient", nf);
     source_face_[d] = Kokkos::View<double*, memory_space>("gas.face_drag_source", nf);
+    volume_factor_[d] = Kokkos::View<double*, memory_space>("gas.face_volume_factor", nf);
   }
 }
 
@@ -108,7 +109,11 @@ void GasSolver<ExecSpace>::initialize(CellView porosity) {
 }
 
 // B, S and s on the interior faces: each cell's value shared among its coupling faces along d,
-// the adjoint of the particles reading a cell's velocity as the mean over those faces.
+// the adjoint of the particles reading a cell's velocity as the mean over those faces. A cell
+// beside a boundary has one coupling face, which takes its whole share: that face's momentum
+// control volume reaches to the boundary (volume factor w = sum of shares, 1.5 there, 1 inside),
+// so the per-volume coefficients are the shares' weighted means (a true solid fraction) and the
+// force the face receives, w dV (B u - S), is still exactly what the particles got.
 template <class ExecSpace>
 void GasSolver<ExecSpace>::face_coefficients(CellView solid_fraction, CellView drag_coefficient,
                                              CellVecView drag_source) {
@@ -117,12 +122,13 @@ void GasSolver<ExecSpace>::face_coefficients(CellView solid_fraction, CellView d
     const auto solid = solid_face_[d];
     const auto drag = drag_face_[d];
     const auto source = source_face_[d];
+    const auto weight = volume_factor_[d];
     Kokkos::parallel_for(
         "gas::face_coupling_coefficients", Kokkos::RangePolicy<ExecSpace>(0, g.num_faces(d)),
         KOKKOS_LAMBDA(const int f) {
           int c[3];
           g.face_coords(d, f, c[0], c[1], c[2]);
-          double s = 0, b = 0, src = 0;
+          double s = 0, b = 0, src = 0, w = 0;
           if (g.face_kind(d, c[d]) == FaceKind::interior) {
             int below[3] = {c[0], c[1], c[2]};
             below[d] = g.cell_below_face(d, c[d]);
@@ -135,11 +141,13 @@ void GasSolver<ExecSpace>::face_coefficients(CellView solid_fraction, CellView d
               s += share * solid_fraction(cells[t]);
               b += share * drag_coefficient(cells[t]);
               src += share * drag_source(cells[t], d);
+              w += share;
             }
           }
-          solid(f) = s;
-          drag(f) = b;
-          source(f) = src;
+          solid(f) = w > 0 ? s / w : 0.0;
+          drag(f) = w > 0 ? b / w : 0.0;
+          source(f) = w > 0 ? src / w : 0.0;
+          weight(f) = w;
         });
   }
 }

@@ -79,6 +79,10 @@ class GasSolver {
   Kokkos::View<double*, memory_space> face_solid_fraction(int d) const { return solid_face_[d]; }
   Kokkos::View<double*, memory_space> face_drag_coefficient(int d) const { return drag_face_[d]; }
   Kokkos::View<double*, memory_space> face_drag_source(int d) const { return source_face_[d]; }
+  // The momentum control volume of each face in cell volumes: 1.5 for the interior face next to
+  // a boundary (it reaches to the boundary and takes the boundary cell's particles), 1 elsewhere,
+  // 0 on boundary faces. The coefficients above are per unit volume of it.
+  Kokkos::View<double*, memory_space> face_volume_factor(int d) const { return volume_factor_[d]; }
 
   // Mean of the pressure over the cells of each layer k = 0..nz-1 [Pa] (all x, y), reproducibly summed.
   std::vector<double> layer_mean_pressures() const;
@@ -116,7 +120,7 @@ class GasSolver {
   GasParameters params_;
   CellView eps_, eps_prev_, p_;
   Kokkos::View<double*, memory_space> u_[3], u_hat_[3], a_[3], k_[3], grad_p_[3];
-  Kokkos::View<double*, memory_space> solid_face_[3], drag_face_[3], source_face_[3];
+  Kokkos::View<double*, memory_space> solid_face_[3], drag_face_[3], source_face_[3], volume_factor_[3];
   CellView rhs_, diag_, r_, z_, dir_, q_, line_c_, line_d_;
   Kokkos::View<double* [6], memory_space> stencil_;  // face coefficients per cell: -x, +x, -y, +y, -z, +z
   Kokkos::View<int* [6], memory_space> neighbor_;    // the cell across each of them, or -1

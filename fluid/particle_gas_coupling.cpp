@@ -361,9 +361,11 @@ CouplingTotals ParticleGasCoupling<ExecSpace>::totals(const GasSolver<ExecSpace>
     const auto solid = gas.face_solid_fraction(d);
     const auto B = gas.face_drag_coefficient(d);
     const auto S = gas.face_drag_source(d);
-    // Per unit volume the gas momentum equation holds -(B u - S) + s grad p from the particles.
+    const auto w = gas.face_volume_factor(d);
+    // Per unit volume the gas momentum equation holds -(B u - S) + s grad p from the particles,
+    // over a control volume of w cells.
     fg[d] = volume * deterministic_sum<ExecSpace>("coupling::sum_on_gas", g.num_faces(d), KOKKOS_LAMBDA(const int f) {
-              return -(B(f) * u(f) - S(f)) + solid(f) * grad(f);
+              return w(f) * (-(B(f) * u(f) - S(f)) + solid(f) * grad(f));
             });
   }
   t.drag = {fd[0], fd[1], fd[2]};

@@ -201,6 +201,62 @@ FrozenBedResult frozen_bed(DragLaw law, double U) {
   return r;
 }
 
+// A frozen bed resting on the distributor (layers 0..11): the first interior face takes the
+// bottom cells' particles whole, so its momentum control volume must reach the distributor. Then
+// the gradient across it is the bed's own (a control volume of one cell there would put 1.5
+// cells of solid into it and steepen it five-fold), and the pressure extrapolated to z = 0
+// balances the gas force on all particles and Ergun over the whole bed height.
+TEST(GasCoupling, BedOnTheDistributorHasAUniformGradientDownToIt) {
+  const double d = 1e-3, cell = 3 * d, U = 0.3;
+  GasParameters p = column(4, 1, 24, cell, cell);
+  p.superficial_velocity = U;
+  p.dt = 1e-4;
+  p.gravity = {0, 0, -9.81};
+  std::vector<PlacedParticle> placed;
+  const int layers = 12;
+  for (int k = 0; k < layers; ++k)
+    for (int i = 0; i < 4; ++i)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          for (int c = 0; c < 3; ++c) {
+            PlacedParticle q;
+            q.position = {(i + (a + 0.5) / 3) * cell, (b + 0.5) / 3 * cell, (k + (c + 0.5) / 3) * cell};
+            q.orientation = Quat{1, 0, 0, 0};
+            placed.push_back(q);
+          }
+  const std::vector<Shape> shapes{fluidize::make_spheroid(d, 1.0, 1349.5)};
+  fluidize::ShapeTable<TestMemSpace> table(shapes);
+  auto particles = make_particles(placed);
+  Coupling coupling(p.grid, p.density, p.viscosity, DragLaw::ergun_wen_yu, table, particles.size());
+  Gas gas(p);
+  coupling.locate(particles);
+  gas.initialize(coupling.porosity());
+  Kokkos::View<double* [3], TestMemSpace> force("force", particles.size());
+  for (int s = 0; s < 300; ++s) {
+    coupling.exchange_coefficients(particles, gas);
+    gas.step(coupling.porosity(), coupling.solid_fraction(), coupling.drag_coefficient(), coupling.drag_source());
+  }
+  coupling.particle_forces(particles, gas, force);
+  const std::vector<double> layer = gas.layer_mean_pressures();
+  const double head = p.density * 9.81;
+  const double first = (layer[0] - layer[1]) / cell - head;
+  const double inside = (layer[3] - layer[9]) / (6 * cell) - head;
+  EXPECT_NEAR(first / inside, 1.0, 0.01) << "first face " << first << " Pa/m, inside " << inside << " Pa/m";
+  const int probe = 16;  // a layer above the bed
+  const double z_probe = (probe + 0.5) * cell;
+  const double drop = 1.5 * layer[0] - 0.5 * layer[1] - layer[probe] - head * z_probe;
+  const double area = p.grid.nx * p.grid.h.x * p.grid.ny * p.grid.h.y;
+  const fluidize::CouplingTotals totals = coupling.totals(gas);
+  EXPECT_NEAR(drop * area / totals.on_particles.z, 1.0, 0.01);
+  const double e = 1 - 27 * shapes[0].volume / p.grid.cell_volume();
+  const double ergun = 150 * p.viscosity * (1 - e) * (1 - e) * U / (e * e * e * d * d) +
+                       1.75 * p.density * (1 - e) * U * U / (e * e * e * d);
+  // The top layer reads its cell's velocity as the mean of its faces, the upper one already in
+  // the freeboard (U instead of U / eps): 1 layer in 12 at about 3/4 of its slip puts the whole
+  // bed 2-3 % below Ergun at this resolution.
+  EXPECT_NEAR(drop / (ergun * layers * cell), 0.975, 0.015);
+}
+
 TEST(GasCoupling, FrozenPackedBedFollowsItsDragLawAndErgun) {
   for (double U : {0.05, 0.3, 1.0}) {
     const auto hs = frozen_bed(DragLaw::hoelzer_sommerfeld, U);
