@@ -154,11 +154,9 @@ JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDem
   if (sweep.active() && r.active) {
     // Ergun's diameter: the sphere-equivalent diameter times the sphericity, for one kind only.
     double ergun_d = 0;
-    if (pc.shapes.size() == 1) {
-      const Shape& s = pc.shapes[0];
-      const bool spheroid = s.semi_axes.x == s.semi_axes.y;
-      ergun_d = spheroid ? s.equivalent_diameter * spheroid_sphericity(s.semi_axes.x, s.semi_axes.z) : 0.0;
-    }
+    const Shape& s = pc.shapes[0];
+    const bool one_spheroid = pc.shapes.size() == 1 && s.semi_axes.x == s.semi_axes.y;
+    if (one_spheroid) ergun_d = s.equivalent_diameter * spheroid_sphericity(s.semi_axes.x, s.semi_axes.z);
     std::vector<JsonObject> levels;
     for (int j = 0; j < static_cast<int>(sweep.velocities.size()); ++j) {
       const LevelAverage a = average_level(r, j);
@@ -175,6 +173,11 @@ JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDem
         const double ergun =
             ergun_pressure_drop(U, a.bed_porosity, a.bed_height, ergun_d, c.gas.density, c.gas.viscosity);
         level.set("ergun_pressure_drop_Pa", ergun).set("pressure_drop_over_ergun", ergun > 0 ? a.pressure_drop / ergun : 0.0);
+        // The case's own drag law over a uniform bed of that porosity: its fixed-bed curve.
+        const double law = a.bed_height * fixed_bed_pressure_gradient(coupler.settings().drag_law, s.semi_axes.x,
+                                                                       s.semi_axes.z, a.bed_porosity, U, c.gas.density,
+                                                                       c.gas.viscosity);
+        level.set("drag_law_pressure_drop_Pa", law).set("pressure_drop_over_drag_law", law > 0 ? a.pressure_drop / law : 0.0);
       }
       levels.push_back(level);
     }

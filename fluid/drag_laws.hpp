@@ -123,6 +123,39 @@ KOKKOS_INLINE_FUNCTION Vec3 ergun_wen_yu_drag(const DragInput& in) {
   return (volume * beta_per_solid) * in.slip;
 }
 
+enum class DragLaw : int { hoelzer_sommerfeld, di_felice, ergun_wen_yu };
+
+KOKKOS_INLINE_FUNCTION Vec3 drag_force(DragLaw law, const DragInput& in) {
+  if (law == DragLaw::di_felice) return di_felice_sphere_drag(in);
+  if (law == DragLaw::ergun_wen_yu) return ergun_wen_yu_drag(in);
+  return hoelzer_sommerfeld_drag(in);
+}
+
+// The fixed-bed pressure gradient -dp/dz - rho_f g [Pa/m] the law predicts for a uniform bed of
+// porosity eps of spheroids (semi-axes r_e, r_e, r_p) at superficial velocity U: the drag per unit
+// volume over eps (the gas carries (1 - s) grad p), orientations uniform in cos(beta) (16 points).
+inline double fixed_bed_pressure_gradient(DragLaw law, double r_e, double r_p, double eps, double U, double rho_f,
+                                          double mu_f) {
+  constexpr double pi = 3.14159265358979323846;
+  DragInput in;
+  in.porosity = eps;
+  in.d_p = 2 * kx::cbrt(r_e * r_e * r_p);
+  in.rho_f = rho_f;
+  in.mu_f = mu_f;
+  in.r_e = r_e;
+  in.r_p = r_p;
+  in.slip = {0, 0, U / eps};
+  double force = 0;
+  constexpr int samples = 16;
+  for (int k = 0; k < samples; ++k) {
+    const double c = (k + 0.5) / samples;
+    in.axis = {kx::sqrt(1 - c * c), 0, c};
+    force += norm(drag_force(law, in)) / samples;
+  }
+  const double volume = 4 * pi / 3 * r_e * r_e * r_p;
+  return (1 - eps) / volume * force / eps;
+}
+
 // f_gradp = -V_p grad p [N], volume [m^3], grad_p [Pa/m].
 KOKKOS_INLINE_FUNCTION Vec3 pressure_gradient_force(double volume, Vec3 grad_p) { return (-volume) * grad_p; }
 

@@ -70,12 +70,6 @@ KOKKOS_INLINE_FUNCTION T read_at_particle(const GasGrid& g, int base, const Frac
   return sum;
 }
 
-KOKKOS_INLINE_FUNCTION Vec3 drag_force(DragLaw law, const DragInput& in) {
-  if (law == DragLaw::di_felice) return di_felice_sphere_drag(in);
-  if (law == DragLaw::ergun_wen_yu) return ergun_wen_yu_drag(in);
-  return hoelzer_sommerfeld_drag(in);
-}
-
 }  // namespace coupling_detail
 
 using coupling_detail::clamp_index;
@@ -294,7 +288,7 @@ void ParticleGasCoupling<ExecSpace>::exchange_coefficients(const ParticleState<m
         const double speed = norm(in.slip);
         constexpr double probe = 1e-12;  // [m/s]: beta at zero slip is the law's finite limit
         if (!(speed > probe)) in.slip = Vec3{0, 0, probe};
-        const double b = norm(coupling_detail::drag_force(law, in)) / (speed > probe ? speed : probe);
+        const double b = norm(drag_force(law, in)) / (speed > probe ? speed : probe);
         beta(p) = b;
         particle_eps(p) = e;
         store3(v_exchange, p, v);

@@ -20,11 +20,11 @@
 
 #include "core/domain.hpp"
 #include "core/particles.hpp"
+#include "fluid/drag_laws.hpp"
 #include "fluid/gas_solver.hpp"
 
 namespace fluidize {
 
-enum class DragLaw : int { hoelzer_sommerfeld, di_felice, ergun_wen_yu };
 
 struct CouplingTotals {
   Vec3 on_particles;  // sum of f_i [N]

@@ -725,4 +725,36 @@ TEST(TerminalVelocity, FallFromRestReachesTheForceBalance) {
   }
 }
 
+// The fixed-bed curve a sweep's summary compares against: for Ergun/Wen-Yu below eps = 0.8 it is
+// Ergun's equation itself; for Hoelzer-Sommerfeld it is the number density times the drag over
+// eps, and an oblate bed (more drag at any orientation but edge-on) lies above the sphere bed.
+TEST(FixedBed, PressureGradientIsTheLawsOwnCurve) {
+  const double d = 1e-3, rho = 1.205, mu = 1.8e-5;
+  for (double eps : {0.38, 0.45, 0.6})
+    for (double U : {0.01, 0.3, 1.5}) {
+      const double ergun = 150 * mu * U * (1 - eps) * (1 - eps) / (eps * eps * eps * d * d) +
+                           1.75 * rho * U * U * (1 - eps) / (eps * eps * eps * d);
+      const double got =
+          fluidize::fixed_bed_pressure_gradient(fluidize::DragLaw::ergun_wen_yu, d / 2, d / 2, eps, U, rho, mu);
+      EXPECT_LE(relative_error(got, ergun), 1e-12) << eps << " " << U;
+      fluidize::DragInput in;
+      in.porosity = eps;
+      in.d_p = d;
+      in.rho_f = rho;
+      in.mu_f = mu;
+      in.r_e = in.r_p = d / 2;
+      in.slip = {0, 0, U / eps};
+      const double n = (1 - eps) / (pi * d * d * d / 6);
+      const double hs = n * norm(fluidize::hoelzer_sommerfeld_drag(in)) / eps;
+      EXPECT_LE(relative_error(fluidize::fixed_bed_pressure_gradient(fluidize::DragLaw::hoelzer_sommerfeld, d / 2,
+                                                                     d / 2, eps, U, rho, mu),
+                               hs),
+                1e-12);
+      const double oblate_r_e = 0.5 * d * std::cbrt(1 / 0.5), oblate_r_p = 0.5 * oblate_r_e;  // alpha 0.5, same volume
+      EXPECT_GT(fluidize::fixed_bed_pressure_gradient(fluidize::DragLaw::hoelzer_sommerfeld, oblate_r_e, oblate_r_p,
+                                                      eps, U, rho, mu),
+                hs);
+    }
+}
+
 }  // namespace

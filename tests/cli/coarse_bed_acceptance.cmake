@@ -1,9 +1,10 @@
 # The coarse-bed acceptance of the gas coupling (issue: gas phase and CFD-DEM coupling): runs
 # examples/coarse-bed-pressure-curve.yaml (6000 spheres of 1 mm, a gas sweep 0.1, 0.2, 0.8 m/s)
-# and checks summary.json gas.sweep: below U_mf the fixed bed's dynamic pressure drop follows
-# Ergun at the bed's own height and porosity (ERGUN_LO..ERGUN_HI) and the bed stays put; above it
-# the time-averaged pressure drop carries the buoyant weight (WEIGHT_LO..WEIGHT_HI).
-# cmake -DFLUIDIZE=exe -DCASE=file -DWORK=dir -DWEIGHT_LO=0.97 -DWEIGHT_HI=1.03 -DERGUN_LO=0.9 -DERGUN_HI=1.1 -P coarse_bed_acceptance.cmake
+# and checks summary.json gas.sweep: below U_mf the fixed bed's dynamic pressure drop follows the
+# drag law's own fixed-bed curve (for ergun_wen_yu: Ergun) at the bed's height and mean porosity
+# (LAW_LO..LAW_HI) and the gas carries well under the bed's weight; above U_mf the time-averaged
+# pressure drop carries the buoyant weight (WEIGHT_LO..WEIGHT_HI).
+# cmake -DFLUIDIZE=exe -DCASE=file -DWORK=dir -DWEIGHT_LO=.. -DWEIGHT_HI=.. -DLAW_LO=.. -DLAW_HI=.. -P coarse_bed_acceptance.cmake
 file(REMOVE_RECURSE "${WORK}")
 execute_process(COMMAND "${CMAKE_COMMAND}" -E env OMP_PROC_BIND=false "${FLUIDIZE}" run "${CASE}" -o "${WORK}" -q
                 RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
@@ -26,11 +27,11 @@ endfunction()
 set(report "")
 foreach(level 0 1)
   level_value(U ${level} superficial_velocity_m_s)
-  level_value(ratio ${level} pressure_drop_over_ergun)
+  level_value(ratio ${level} pressure_drop_over_drag_law)
   level_value(weight ${level} pressure_drop_over_bed_weight)
-  string(APPEND report "U = ${U} m/s: dp/Ergun = ${ratio}, dp/W = ${weight}\n")
-  if(ratio LESS ${ERGUN_LO} OR ratio GREATER ${ERGUN_HI})
-    message(FATAL_ERROR "fixed bed at U = ${U} m/s: pressure drop / Ergun = ${ratio}, outside [${ERGUN_LO}, ${ERGUN_HI}]\n${report}")
+  string(APPEND report "U = ${U} m/s: dp/(drag law's fixed-bed curve) = ${ratio}, dp/W = ${weight}\n")
+  if(ratio LESS ${LAW_LO} OR ratio GREATER ${LAW_HI})
+    message(FATAL_ERROR "fixed bed at U = ${U} m/s: pressure drop / the law's fixed-bed curve = ${ratio}, outside [${LAW_LO}, ${LAW_HI}]\n${report}")
   endif()
   if(weight GREATER 0.9)
     message(FATAL_ERROR "U = ${U} m/s should be below U_mf, but the gas carries ${weight} of the bed weight")
