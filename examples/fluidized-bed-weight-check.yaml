@@ -2,7 +2,10 @@
 # 60 d_p width (60 x 6 x 120 d_p, periodic in y, a 21 mm bed) and settled, then gas at
 # U = 0.8 m/s on cells of 3 d_p. The bed bubbles rather than slugs, and the dynamic pressure drop
 # averaged over the second half of the gas phase carries the bed's buoyant weight: 0.978 of it
-# here (2026-12-14; summary.json gas.pressure_drop_over_bed_weight). About 14 minutes on 2 cores.
+# on 2026-12-14 (summary.json gas.pressure_drop_over_bed_weight), measured before the fix of the
+# boundary faces' control volumes (2026-12-15), which changes the bottom of the bed; the same bed
+# with the Hoelzer-Sommerfeld law after the fix: about 0.95 (see coarse-bed-pressure-curve.yaml).
+# About 14 minutes on 2 cores.
 name: fluidized-bed-weight-check
 seed: 3
 
