@@ -37,12 +37,42 @@ WallSet make_walls(const Box& box) {
   return w;
 }
 
+// What a touching pair's contact law puts on its two particles.
+struct PairLoad {
+  Vec3 force_i, torque_i, torque_j;
+};
+
+// Hertz-Mindlin at a contact point `point` (relative to c_i; r = c_j - c_i), the relative
+// velocity of the two material points there, and the moments of the contact force about both
+// centres. `tangential` is the pair's spring, read and updated.
+KOKKOS_INLINE_FUNCTION PairLoad contact_load(const HertzMindlin& law, double overlap, double radius, Vec3 normal,
+                                             Vec3 point, Vec3 r, const Shape& si, const Shape& sj, Vec3 vi, Vec3 vj,
+                                             Vec3 wi, Vec3 wj, Vec3& tangential, double dt) {
+  const Vec3 arm_i = point;
+  const Vec3 arm_j = point - r;
+  const Vec3 v_rel = vj + cross(wj, arm_j) - vi - cross(wi, arm_i);
+  const double m_eff = si.mass * sj.mass / (si.mass + sj.mass);
+  const ContactResponse c = law.evaluate(overlap, radius, m_eff, normal, v_rel, wi - wj, tangential, dt);
+  tangential = c.tangential_displacement;
+  return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i, cross(arm_j, -c.force_i) - c.rolling_torque_i};
+}
+
+bool all_spheres(const std::vector<Shape>& shapes) {
+  for (const Shape& s : shapes)
+    if (!is_sphere(s)) return false;
+  return true;
+}
+
 }  // namespace
 
 template <class ExecSpace>
 DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<Shape>& shapes,
                                 ParticleState<memory_space> particles)
-    : params_(params), shapes_(shapes), particles_(particles), law_(params.material) {
+    : params_(params),
+      shapes_(shapes),
+      particles_(particles),
+      law_(params.material),
+      spheres_only_(all_spheres(shapes)) {
   if (!(params.dt > 0)) throw std::invalid_argument("DEM time step must be positive");
   if (!(params.skin > 0)) throw std::invalid_argument("Verlet skin must be positive");
   const int n = particles_.size();
@@ -215,6 +245,75 @@ void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions)
 template <class ExecSpace>
 void DemSolver<ExecSpace>::compute_pair_forces() {
   PhaseTimer<ExecSpace> t(timers_.narrow_phase);
+  const bool cohesion = params_.vdw.hamaker > 0 && params_.vdw.h_max > 0;
+  if (spheres_only_ && !cohesion)
+    compute_sphere_pair_forces();
+  else
+    compute_ellipsoid_pair_forces();
+}
+
+// Spheres without cohesion: the closed-form contact of detect_sphere_contact, written out so
+// that a pair carries no ContactGeometry (zero-filling it was a tenth of the sphere step) and no
+// van der Waals buffers, which stay at their zero allocation.
+template <class ExecSpace>
+void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
+  const Box box = params_.box;
+  const double dt = params_.dt;
+  const HertzMindlin law = law_;
+  auto first = list_.first;
+  auto second = list_.second;
+  auto x = particles_.position;
+  auto v = particles_.velocity;
+  auto shape = particles_.shape;
+  auto table = shapes_.device;
+  auto force = pair_force_;
+  auto torque_i = pair_torque_i_;
+  auto torque_j = pair_torque_j_;
+  auto tangential = pair_tangential_;
+  auto warm = pair_warm_start_;
+  auto overlap_ratio = pair_overlap_ratio_;
+  auto touching = pair_touching_;
+  auto omega = angular_velocity_;
+  Kokkos::parallel_for(
+      "dem::sphere_pair_forces", Kokkos::RangePolicy<ExecSpace>(0, list_.num_pairs()), KOKKOS_LAMBDA(const int p) {
+        const int i = first(p), j = second(p);
+        const Shape& si = table(shape(i));
+        const Shape& sj = table(shape(j));
+        const Vec3 r = box.displacement(load3(x, i), load3(x, j));
+        const double radius_i = si.semi_axes.x, radius_j = sj.semi_axes.x;
+        const double reach = si.bounding_radius + sj.bounding_radius;
+        const double distance2 = norm2(r);
+        const double distance = kx::sqrt(distance2);
+        const double overlap = radius_i + radius_j - distance;
+        if (distance2 < reach * reach && overlap > 0 && distance > 0) {
+          const Vec3 n = r / distance;
+          const Vec3 point = 0.5 * (radius_i * n + (r - radius_j * n));
+          const double radius = radius_i * radius_j / (radius_i + radius_j);
+          Vec3 spring = load3(tangential, p);
+          const PairLoad load = contact_load(law, overlap, radius, n, point, r, si, sj, load3(v, i), load3(v, j),
+                                             load3(omega, i), load3(omega, j), spring, dt);
+          store3(tangential, p, spring);
+          // The GP roots of a sphere contact are never solved for: the history keeps them at 0.
+          warm(p, 0) = warm(p, 1) = 0;
+          touching(p) = 1;
+          overlap_ratio(p) = overlap / kx::fmin(si.equivalent_diameter, sj.equivalent_diameter);
+          store3(force, p, load.force_i);
+          store3(torque_i, p, load.torque_i);
+          store3(torque_j, p, load.torque_j);
+        } else {
+          store3(tangential, p, Vec3{});
+          warm(p, 0) = warm(p, 1) = -1;
+          touching(p) = 0;
+          overlap_ratio(p) = 0;
+          store3(force, p, Vec3{});
+          store3(torque_i, p, Vec3{});
+          store3(torque_j, p, Vec3{});
+        }
+      });
+}
+
+template <class ExecSpace>
+void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   const Box box = params_.box;
   const double dt = params_.dt;
   const HertzMindlin law = law_;
@@ -284,18 +383,13 @@ void DemSolver<ExecSpace>::compute_pair_forces() {
           warm(p, 1) = g.s_j;
           touching(p) = 1;
           overlap_ratio(p) = g.overlap / kx::fmin(si.equivalent_diameter, sj.equivalent_diameter);
-          const Vec3 arm_i = g.point;
-          const Vec3 arm_j = g.point - r;
-          const Vec3 wi = load3(omega, i);
-          const Vec3 wj = load3(omega, j);
-          const Vec3 v_rel = load3(v, j) + cross(wj, arm_j) - load3(v, i) - cross(wi, arm_i);
-          const double m_eff = si.mass * sj.mass / (si.mass + sj.mass);
-          const ContactResponse c =
-              law.evaluate(g.overlap, g.radius, m_eff, g.normal, v_rel, wi - wj, load3(tangential, p), dt);
-          store3(tangential, p, c.tangential_displacement);
-          f_i = c.force_i;
-          t_i = cross(arm_i, c.force_i) + c.rolling_torque_i;
-          t_j = cross(arm_j, -c.force_i) - c.rolling_torque_i;
+          Vec3 spring = load3(tangential, p);
+          const PairLoad load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, si, sj, load3(v, i),
+                                             load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
+          store3(tangential, p, spring);
+          f_i = load.force_i;
+          t_i = load.torque_i;
+          t_j = load.torque_j;
         } else {
           store3(tangential, p, Vec3{});
           warm(p, 0) = warm(p, 1) = -1;

@@ -111,6 +111,8 @@ class DemSolver {
   void rebuild_pairs_if_needed(bool force_rebuild);
   void rebuild_pairs(View<const double* [3]> from_positions);
   void compute_pair_forces();
+  void compute_sphere_pair_forces();
+  void compute_ellipsoid_pair_forces();
   void gather_forces_and_walls();
   void update_bounding_radii();
   void update_shape_frames();
@@ -121,6 +123,7 @@ class DemSolver {
   ShapeTable<memory_space> shapes_;
   ParticleState<memory_space> particles_;
   HertzMindlin law_;
+  bool spheres_only_ = false;  // every shape a sphere: the closed-form pair kernel
   NeighborList<ExecSpace> list_;
   View<double*> bounding_radius_;
   // Shape matrices A = R diag(a^-2..) R^T and Q = A^-1 per particle, computed once per step
