@@ -57,6 +57,30 @@ struct SpdFactor {
   }
 };
 
+// Inverse of a 3x3 SPD matrix through its adjugate, for the curve evaluation. The Cholesky
+// factor chains three sqrt-and-divide steps (each waits for the last), so one curve point took
+// ~150 cycles of latency; the cofactors are independent products and need one division.
+// M = s A_i + (1 - s) A_j has the condition number of the shapes' axis ratios squared (< 15 for
+// aspect ratio 3.5), far from where the adjugate loses accuracy against Cholesky.
+struct SymmetricInverse {
+  double xx, yy, zz, xy, xz, yz;
+  KOKKOS_INLINE_FUNCTION explicit SymmetricInverse(const Mat3& a) {
+    const double c00 = a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2);
+    const double c01 = a(0, 2) * a(1, 2) - a(0, 1) * a(2, 2);
+    const double c02 = a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1);
+    const double inverse_det = 1.0 / (a(0, 0) * c00 + a(0, 1) * c01 + a(0, 2) * c02);
+    xx = c00 * inverse_det;
+    xy = c01 * inverse_det;
+    xz = c02 * inverse_det;
+    yy = (a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2)) * inverse_det;
+    yz = (a(0, 1) * a(0, 2) - a(0, 0) * a(1, 2)) * inverse_det;
+    zz = (a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1)) * inverse_det;
+  }
+  KOKKOS_INLINE_FUNCTION Vec3 solve(Vec3 b) const {
+    return {xx * b.x + xy * b.y + xz * b.z, xy * b.x + yy * b.y + yz * b.z, xz * b.x + yz * b.y + zz * b.z};
+  }
+};
+
 // One point of the curve with what both root solves need. With y = A_i x and z = M^-1 y:
 // dx/ds = -z/(1-s), dg_i/ds = -2 y.z/(1-s), dg_j/ds = 2 s y.z/(1-s)^2 (one solve serves both).
 struct CurvePoint {
@@ -69,7 +93,7 @@ struct CurvePoint {
 
 KOKKOS_INLINE_FUNCTION CurvePoint evaluate_curve(const Mat3& Ai, const Mat3& Aj, Vec3 r, Vec3 Aj_r, double s) {
   const double t = 1 - s;
-  const SpdFactor M(s * Ai + t * Aj);
+  const SymmetricInverse M(s * Ai + t * Aj);
   CurvePoint p;
   p.s = s;
   p.x = M.solve(t * Aj_r);
@@ -152,16 +176,17 @@ KOKKOS_INLINE_FUNCTION CurvePoint solve_root(Root root, CurvePoint p, RootBracke
 // |P_i - P_j| are not used: at 1 % overlap they were up to 45 deg and 40 % off the true values.
 KOKKOS_INLINE_FUNCTION void fill_from_deepest_points(ContactGeometry& c, Vec3 r, const EllipsoidFrame& ei,
                                                      const EllipsoidFrame& ej, Vec3 Pi, Vec3 Pj) {
-  const Vec3 Pj_rel_cj = Pj - r;
-  const Vec3 difference = outward_normal(ei.A, Pi) - outward_normal(ej.A, Pj_rel_cj);
+  const Vec3 gradient_i = ei.A * Pi, gradient_j = ej.A * (Pj - r);
+  const double inverse_gradient_i = 1.0 / norm(gradient_i), inverse_gradient_j = 1.0 / norm(gradient_j);
+  const Vec3 difference = inverse_gradient_i * gradient_i - inverse_gradient_j * gradient_j;
   c.normal = norm2(difference) > 0 ? normalized(difference) : Vec3{0, 0, 1};
   c.deepest_i = Pi;
   c.deepest_j = Pj;
   c.point = 0.5 * (Pi + Pj);
   c.overlap = dot(Pi - Pj, c.normal);
   c.touching = c.overlap > 0;
-  c.radius = effective_radius(surface_curvature_tensor(ei.A, Pi, c.normal),
-                              surface_curvature_tensor(ej.A, Pj_rel_cj, c.normal), c.normal);
+  c.radius = radius_from_hessian_determinant(
+      gap_hessian_determinant(ei.A, inverse_gradient_i, ej.A, inverse_gradient_j, c.normal));
 }
 
 // A centre lies inside the other ellipsoid: g has no root in (0, 1). Clamp the roots to the ends

@@ -35,12 +35,27 @@ KOKKOS_INLINE_FUNCTION double gap_hessian_determinant(const Mat3& Wi, const Mat3
   return k11 * k22 - k12 * k21;
 }
 
+// det K straight from the two surfaces, without forming W: the tangent basis E satisfies P E = E,
+// so E^T W_k E = E^T A_k E / |A_k x_k|, and the four 3x3 products of P A P per pair are saved.
+// inverse_gradient_k = 1/|A_k x_k| at the surface point x_k; a flat wall passes 0 for j.
+KOKKOS_INLINE_FUNCTION double gap_hessian_determinant(const Mat3& Ai, double inverse_gradient_i, const Mat3& Aj,
+                                                      double inverse_gradient_j, Vec3 n) {
+  Vec3 e1, e2;
+  tangent_basis(n, e1, e2);
+  const Vec3 Ai_e1 = Ai * e1, Ai_e2 = Ai * e2, Aj_e1 = Aj * e1, Aj_e2 = Aj * e2;
+  const double k11 = inverse_gradient_i * dot(e1, Ai_e1) + inverse_gradient_j * dot(e1, Aj_e1);
+  const double k12 = inverse_gradient_i * dot(e2, Ai_e1) + inverse_gradient_j * dot(e2, Aj_e1);
+  const double k22 = inverse_gradient_i * dot(e2, Ai_e2) + inverse_gradient_j * dot(e2, Aj_e2);
+  return k11 * k22 - k12 * k12;
+}
+
+KOKKOS_INLINE_FUNCTION double radius_from_hessian_determinant(double det) { return det > 0 ? 1.0 / kx::sqrt(det) : 0.0; }
+
 // Hertz effective radius R* = 1/sqrt(det K) (Johnson 1985, section 4.2): R1 R2/(R1 + R2) for
 // spheres, the Gaussian radius sqrt(R R') for an ellipsoid on a flat wall. det K > 0 for any pair
 // of strictly convex surfaces; a degenerate (flat-on-flat) input returns 0 rather than inf/NaN.
 KOKKOS_INLINE_FUNCTION double effective_radius(const Mat3& Wi, const Mat3& Wj, Vec3 n) {
-  const double det = gap_hessian_determinant(Wi, Wj, n);
-  return det > 0 ? 1.0 / kx::sqrt(det) : 0.0;
+  return radius_from_hessian_determinant(gap_hessian_determinant(Wi, Wj, n));
 }
 
 }  // namespace fluidize
