@@ -107,6 +107,13 @@ KOKKOS_INLINE_FUNCTION void store_symmetric(const View& v, int i, const Mat3& a)
   v(i, 4) = a.m[0][2];
   v(i, 5) = a.m[1][2];
 }
+// v^T A v from the six stored values, without forming a Mat3: the pair kernel's rejection test
+// runs it for every candidate, where building the matrix first kept it out of line.
+template <class View>
+KOKKOS_FORCEINLINE_FUNCTION double stored_quadratic_form(const View& a, int i, Vec3 v) {
+  return a(i, 0) * v.x * v.x + a(i, 1) * v.y * v.y + a(i, 2) * v.z * v.z +
+         2 * (a(i, 3) * v.x * v.y + a(i, 4) * v.x * v.z + a(i, 5) * v.y * v.z);
+}
 template <class View>
 KOKKOS_INLINE_FUNCTION Mat3 load_symmetric(const View& v, int i) {
   Mat3 a;

@@ -351,33 +351,41 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
         touching(p) = 0;
         cohesive(p) = 0;
         overlap_ratio(p) = 0;
-        Vec3 f_i{}, t_i{}, t_j{};
         const double reach = si.bounding_radius + sj.bounding_radius + range;
-        bool in_range = norm2(r) < reach * reach;
-        ContactGeometry g;
-        // Frames are loaded where they are used: default-constructing them for every pair
-        // (zero-filled 3x3 matrices) cost a quarter of this kernel.
-        if (in_range) {
-          if (is_sphere(si) && is_sphere(sj)) {
-            g = detect_sphere_contact(r, si.semi_axes.x, sj.semi_axes.x);
-            in_range = norm(r) - si.semi_axes.x - sj.semi_axes.x < range || g.touching;
-          } else {
-            const EllipsoidFrame ei{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)};
-            const EllipsoidFrame ej{load_symmetric(shape_A, j), load_symmetric(shape_Q, j)};
-            // Separating axis along the line of centres: the projections of the two ellipsoids
-            // on r have half-widths sqrt(r^ Q r^); their gap is a lower bound of the surface gap.
-            // Two quadratic forms reject most candidates of elongated shapes before any Newton solve.
-            const double r2 = norm2(r);
-            const double axis_gap =
-                kx::sqrt(r2) - kx::sqrt(quadratic_form(ei.Q, r) / r2) - kx::sqrt(quadratic_form(ej.Q, r) / r2);
-            if (axis_gap >= range) {
-              in_range = false;
-            } else if (axis_gap < 0) {
-              g = detect_contact(r, ei, ej, warm(p, 0), warm(p, 1));
-              flag_sum += (g.hit_iteration_cap ? 1LL : 0LL) + (g.deep_overlap ? (1LL << 32) : 0LL);
-            }
-          }
+        const bool both_spheres = is_sphere(si) && is_sphere(sj);
+        // Separating axis along the line of centres: the projections of the two ellipsoids on r
+        // have half-widths sqrt(r^ Q r^); their gap is a lower bound of the surface gap. Two
+        // quadratic forms reject most candidates of elongated shapes before any Newton solve.
+        const double r2 = norm2(r);
+        const bool in_bounds = r2 < reach * reach;
+        const double axis_gap = in_bounds && !both_spheres
+                                    ? kx::sqrt(r2) - kx::sqrt(stored_quadratic_form(shape_Q, i, r) / r2) -
+                                          kx::sqrt(stored_quadratic_form(shape_Q, j, r) / r2)
+                                    : 0.0;
+        const bool out_of_reach = !in_bounds || (!both_spheres && axis_gap >= range);
+        if (out_of_reach) {
+          // Most candidates of elongated shapes end here, before any ContactGeometry is
+          // zero-filled (that alone was a tenth of the kernel).
+          store3(tangential, p, Vec3{});
+          warm(p, 0) = warm(p, 1) = -1;
+          store3(vdw_normal, p, Vec3{});
+          store3(force, p, Vec3{});
+          store3(torque_i, p, Vec3{});
+          store3(torque_j, p, Vec3{});
+          return;
         }
+        Vec3 f_i{}, t_i{}, t_j{};
+        // One conditional expression, so the chosen branch builds g in place: a default-built g
+        // assigned later was zero-filled once more per pair. Frames are loaded only where used.
+        const bool solve = !both_spheres && axis_gap < 0;
+        const ContactGeometry g =
+            both_spheres ? detect_sphere_contact(r, si.semi_axes.x, sj.semi_axes.x)
+            : solve      ? detect_contact(r, EllipsoidFrame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)},
+                                          EllipsoidFrame{load_symmetric(shape_A, j), load_symmetric(shape_Q, j)},
+                                          warm(p, 0), warm(p, 1))
+                         : ContactGeometry{};
+        if (solve) flag_sum += (g.hit_iteration_cap ? 1LL : 0LL) + (g.deep_overlap ? (1LL << 32) : 0LL);
+        const bool in_range = !both_spheres || norm(r) - si.semi_axes.x - sj.semi_axes.x < range || g.touching;
         if (g.touching) {
           warm(p, 0) = g.s_i;
           warm(p, 1) = g.s_j;

@@ -150,6 +150,47 @@ TEST(DemPhysics, RestitutionIsIndependentOfSpeedAndSizeAndMatchesTheLaw) {
   EXPECT_NEAR(first, 0.42, 0.02);
 }
 
+// Spheres take a closed-form pair kernel when every shape is a sphere; with a spheroid in the
+// system the general kernel handles the same sphere pairs. Both must give the same bits: an
+// oblique, damped, frictional impact of two spheres near the floor, once alone and once with a
+// spheroid resting far away.
+TEST(DemPhysics, SpherePairsMoveAlikeWithOrWithoutSpheroidsInTheSystem) {
+  const double d = 1e-3;
+  const Shape sphere = make_spheroid(d, 1.0, density);
+  const Shape prolate = make_spheroid(d, 2.0, density);
+  DemParameters p;
+  p.box = fluidize::testing::open_box({0, 0, 0}, {40 * d, 40 * d, 40 * d});
+  p.material = elastic_material(0.3);
+  p.material.rolling_friction = 0.01 * d;
+  p.gravity = {0, 0, -9.81};
+  p.dt = 0.2 * time_step_bounds({sphere, prolate}, p.material, 0.5).critical_time;
+  p.skin = 0.1 * d;
+  const std::vector<PlacedParticle> spheres{
+      {0, {10 * d, 10 * d, 0.52 * d}, Quat{}, {0.2, 0.05, 0}, {0, 1e-12, 0}},
+      {0, {11.2 * d, 10.3 * d, 0.6 * d}, Quat{}, {-0.2, 0, -0.01}, {}}};
+  std::vector<PlacedParticle> mixed = spheres;
+  mixed.push_back({1, {30 * d, 30 * d, 0.6 * d}, Quat{}, {}, {}});
+  Solver alone(p, {sphere}, fluidize::testing::make_particles(spheres));
+  Solver with_spheroid(p, {sphere, prolate}, fluidize::testing::make_particles(mixed));
+  alone.initialize();
+  with_spheroid.initialize();
+  int touching_steps = 0;
+  for (int step = 0; step < 4000; ++step) {
+    alone.step();
+    with_spheroid.step();
+    touching_steps += alone.diagnostics().contacts;
+  }
+  EXPECT_GT(touching_steps, 10) << "the two spheres should have collided";
+  const auto a = fluidize::testing::read_back(alone.particles());
+  const auto b = fluidize::testing::read_back(with_spheroid.particles());
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(a.position[i][k], b.position[i][k]) << "particle " << i;
+      EXPECT_EQ(a.velocity[i][k], b.velocity[i][k]) << "particle " << i;
+      EXPECT_EQ(a.angular_momentum[i][k], b.angular_momentum[i][k]) << "particle " << i;
+    }
+}
+
 // A prolate spheroid released tilted above the floor topples and rests lying down. Rolling
 // friction is on, as in the seed: without it a prolate rocks on its side for ever (rolling
 // without slip on a curved face dissipates nothing), and the rest tilt it allows is
