@@ -45,16 +45,19 @@ struct PairLoad {
 // Hertz-Mindlin at a contact point `point` (relative to c_i; r = c_j - c_i), the relative
 // velocity of the two material points there, and the moments of the contact force about both
 // centres. `tangential` is the pair's spring, read and updated.
-KOKKOS_INLINE_FUNCTION PairLoad contact_load(const HertzMindlin& law, double overlap, double radius, Vec3 normal,
-                                             Vec3 point, Vec3 r, const Shape& si, const Shape& sj, Vec3 vi, Vec3 vj,
-                                             Vec3 wi, Vec3 wj, Vec3& tangential, double dt) {
+KOKKOS_FORCEINLINE_FUNCTION PairLoad contact_load(const HertzMindlin& law, double overlap, double radius,
+                                                  Vec3 normal, Vec3 point, Vec3 r, double m_eff, Vec3 vi, Vec3 vj,
+                                                  Vec3 wi, Vec3 wj, Vec3& tangential, double dt) {
   const Vec3 arm_i = point;
   const Vec3 arm_j = point - r;
   const Vec3 v_rel = vj + cross(wj, arm_j) - vi - cross(wi, arm_i);
-  const double m_eff = si.mass * sj.mass / (si.mass + sj.mass);
   const ContactResponse c = law.evaluate(overlap, radius, m_eff, normal, v_rel, wi - wj, tangential, dt);
   tangential = c.tangential_displacement;
   return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i, cross(arm_j, -c.force_i) - c.rolling_torque_i};
+}
+
+KOKKOS_INLINE_FUNCTION double effective_mass(const Shape& si, const Shape& sj) {
+  return si.mass * sj.mass / (si.mass + sj.mass);
 }
 
 bool all_spheres(const std::vector<Shape>& shapes) {
@@ -72,7 +75,7 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
       shapes_(shapes),
       particles_(particles),
       law_(params.material),
-      spheres_only_(all_spheres(shapes)) {
+      closed_form_spheres_(all_spheres(shapes) && !(params.vdw.hamaker > 0 && params.vdw.h_max > 0)) {
   if (!(params.dt > 0)) throw std::invalid_argument("DEM time step must be positive");
   if (!(params.skin > 0)) throw std::invalid_argument("Verlet skin must be positive");
   const int n = particles_.size();
@@ -85,6 +88,18 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
   shape_A_ = View<double* [6]>("shape_A", n);
   shape_Q_ = View<double* [6]>("shape_Q", n);
   angular_velocity_ = View<double* [3]>("angular_velocity", n);
+  if (closed_form_spheres_) {
+    // R* and m_ij of each pair of sphere shapes, as the contact would compute them (same bits).
+    const int ns = shapes_.size();
+    sphere_pairs_ = View<SpherePair*>("sphere_pairs", ns * ns);
+    auto host = Kokkos::create_mirror_view(sphere_pairs_);
+    for (int a = 0; a < ns; ++a)
+      for (int b = 0; b < ns; ++b) {
+        const double ra = shapes_.host(a).semi_axes.x, rb = shapes_.host(b).semi_axes.x;
+        host(a * ns + b) = {ra * rb / (ra + rb), effective_mass(shapes_.host(a), shapes_.host(b))};
+      }
+    Kokkos::deep_copy(sphere_pairs_, host);
+  }
   update_bounding_radii();
 }
 
@@ -97,13 +112,18 @@ void DemSolver<ExecSpace>::update_shape_frames() {
   auto L = particles_.angular_momentum;
   auto shape = particles_.shape;
   auto table = shapes_.device;
+  // The closed-form sphere kernel reads no frames, and the wall contacts build theirs from the
+  // same quaternion when a sphere is near a wall.
+  const bool store_frames = !closed_form_spheres_;
   Kokkos::parallel_for(
       "dem::shape_frames", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()), KOKKOS_LAMBDA(const int i) {
         const Shape& s = table(shape(i));
         const Quat qi = load_quat(q, i);
-        const EllipsoidFrame f = ellipsoid_frame(qi, s.semi_axes);
-        store_symmetric(A, i, f.A);
-        store_symmetric(Q, i, f.Q);
+        if (store_frames) {
+          const EllipsoidFrame f = ellipsoid_frame(qi, s.semi_axes);
+          store_symmetric(A, i, f.A);
+          store_symmetric(Q, i, f.Q);
+        }
         store3(w, i, angular_velocity_space(qi, load3(L, i), s.inertia));
       });
 }
@@ -245,8 +265,7 @@ void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions)
 template <class ExecSpace>
 void DemSolver<ExecSpace>::compute_pair_forces() {
   PhaseTimer<ExecSpace> t(timers_.narrow_phase);
-  const bool cohesion = params_.vdw.hamaker > 0 && params_.vdw.h_max > 0;
-  if (spheres_only_ && !cohesion)
+  if (closed_form_spheres_)
     compute_sphere_pair_forces();
   else
     compute_ellipsoid_pair_forces();
@@ -274,6 +293,8 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
   auto overlap_ratio = pair_overlap_ratio_;
   auto touching = pair_touching_;
   auto omega = angular_velocity_;
+  auto sphere_pairs = sphere_pairs_;
+  const int num_shapes = shapes_.size();
   Kokkos::parallel_for(
       "dem::sphere_pair_forces", Kokkos::RangePolicy<ExecSpace>(0, list_.num_pairs()), KOKKOS_LAMBDA(const int p) {
         const int i = first(p), j = second(p);
@@ -288,10 +309,10 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
         if (distance2 < reach * reach && overlap > 0 && distance > 0) {
           const Vec3 n = r / distance;
           const Vec3 point = 0.5 * (radius_i * n + (r - radius_j * n));
-          const double radius = radius_i * radius_j / (radius_i + radius_j);
+          const SpherePair& pair = sphere_pairs(shape(i) * num_shapes + shape(j));
           Vec3 spring = load3(tangential, p);
-          const PairLoad load = contact_load(law, overlap, radius, n, point, r, si, sj, load3(v, i), load3(v, j),
-                                             load3(omega, i), load3(omega, j), spring, dt);
+          const PairLoad load = contact_load(law, overlap, pair.radius, n, point, r, pair.mass, load3(v, i),
+                                             load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
           store3(tangential, p, spring);
           // The GP roots of a sphere contact are never solved for: the history keeps them at 0.
           warm(p, 0) = warm(p, 1) = 0;
@@ -392,8 +413,8 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
           touching(p) = 1;
           overlap_ratio(p) = g.overlap / kx::fmin(si.equivalent_diameter, sj.equivalent_diameter);
           Vec3 spring = load3(tangential, p);
-          const PairLoad load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, si, sj, load3(v, i),
-                                             load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
+          const PairLoad load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, effective_mass(si, sj),
+                                             load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
           store3(tangential, p, spring);
           f_i = load.force_i;
           t_i = load.torque_i;
@@ -453,6 +474,8 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
   auto shape_A = shape_A_;
   auto shape_Q = shape_Q_;
   auto omega = angular_velocity_;
+  auto q = particles_.quaternion;
+  const bool frames_stored = !closed_form_spheres_;
   auto external = external_force_;
   // Wall cohesion: the sphere-plane van der Waals law for every particle within h_max of a wall,
   // touching or not; it has no history, so it adds nothing to a checkpoint.
@@ -480,7 +503,6 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
         coordination(i) = contacts;
 
         const Vec3 c = load3(x, i);
-        const EllipsoidFrame frame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)};
         const Vec3 wi = load3(omega, i);
         int touching_walls = 0;
         double worst = 0;
@@ -488,6 +510,9 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
           const Vec3 history{wall_history(i, w, 0), wall_history(i, w, 1), wall_history(i, w, 2)};
           Vec3 updated{};
           if (walls.active[w] && dot(c - walls.point[w], walls.normal[w]) < s.bounding_radius + wall_range) {
+            const EllipsoidFrame frame = frames_stored
+                                             ? EllipsoidFrame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)}
+                                             : ellipsoid_frame(load_quat(q, i), s.semi_axes);
             const WallContact wc = detect_wall_contact(c, frame, walls.point[w], walls.normal[w]);
             if (wc.touching) {
               const Vec3 v_rel = -(load3(v, i) + cross(wi, wc.point));

@@ -46,6 +46,13 @@ struct DemDiagnostics {
   int first_non_finite = -1;        // a particle with a non-finite position/velocity/force, or -1
 };
 
+// Constants of a contact between two sphere shapes: the Hertz radius R* = R_i R_j / (R_i + R_j)
+// and the effective mass m_ij.
+struct SpherePair {
+  double radius = 0;
+  double mass = 0;
+};
+
 // Everything needed to continue a run bitwise: the particle state, the pair list's reference
 // positions, and the contact history keyed by (id_i, id_j).
 // The deepest contact of the last force evaluation, for a guard's message.
@@ -123,11 +130,13 @@ class DemSolver {
   ShapeTable<memory_space> shapes_;
   ParticleState<memory_space> particles_;
   HertzMindlin law_;
-  bool spheres_only_ = false;  // every shape a sphere: the closed-form pair kernel
+  // Every shape a sphere and no cohesion: the closed-form pair kernel, and no stored frames.
+  bool closed_form_spheres_ = false;
+  View<SpherePair*> sphere_pairs_;  // closed-form spheres: per (shape_i, shape_j)
   NeighborList<ExecSpace> list_;
   View<double*> bounding_radius_;
   // Shape matrices A = R diag(a^-2..) R^T and Q = A^-1 per particle, computed once per step
-  // rather than once per pair.
+  // rather than once per pair (not kept up to date for closed-form spheres).
   View<double* [6]> shape_A_;
   View<double* [6]> shape_Q_;
   View<double* [3]> angular_velocity_;  // w = R I^-1 R^T L at the force evaluation
