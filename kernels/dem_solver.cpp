@@ -375,15 +375,17 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
         const double reach = si.bounding_radius + sj.bounding_radius + range;
         const bool both_spheres = is_sphere(si) && is_sphere(sj);
         // Separating axis along the line of centres: the projections of the two ellipsoids on r
-        // have half-widths sqrt(r^ Q r^); their gap is a lower bound of the surface gap. Two
-        // quadratic forms reject most candidates of elongated shapes before any Newton solve.
+        // have half-widths sqrt(r^T Q r) / |r|; their gap is a lower bound of the surface gap. Two
+        // quadratic forms reject most candidates of elongated shapes before any Newton solve. The
+        // gap is kept multiplied by |r|, (r^2 - sqrt(r^T Q_i r) - sqrt(r^T Q_j r)), so the test
+        // runs for every candidate without a division.
         const double r2 = norm2(r);
         const bool in_bounds = r2 < reach * reach;
-        const double axis_gap = in_bounds && !both_spheres
-                                    ? kx::sqrt(r2) - kx::sqrt(stored_quadratic_form(shape_Q, i, r) / r2) -
-                                          kx::sqrt(stored_quadratic_form(shape_Q, j, r) / r2)
-                                    : 0.0;
-        const bool out_of_reach = !in_bounds || (!both_spheres && axis_gap >= range);
+        const double scaled_axis_gap = in_bounds && !both_spheres
+                                           ? r2 - kx::sqrt(stored_quadratic_form(shape_Q, i, r)) -
+                                                 kx::sqrt(stored_quadratic_form(shape_Q, j, r))
+                                           : 0.0;
+        const bool out_of_reach = !in_bounds || (!both_spheres && scaled_axis_gap >= range * kx::sqrt(r2));
         if (out_of_reach) {
           // Most candidates of elongated shapes end here, before any ContactGeometry is
           // zero-filled (that alone was a tenth of the kernel).
@@ -398,7 +400,7 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
         Vec3 f_i{}, t_i{}, t_j{};
         // One conditional expression, so the chosen branch builds g in place: a default-built g
         // assigned later was zero-filled once more per pair. Frames are loaded only where used.
-        const bool solve = !both_spheres && axis_gap < 0;
+        const bool solve = !both_spheres && scaled_axis_gap < 0;
         const ContactGeometry g =
             both_spheres ? detect_sphere_contact(r, si.semi_axes.x, sj.semi_axes.x)
             : solve      ? detect_contact(r, EllipsoidFrame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)},
