@@ -179,14 +179,15 @@ KOKKOS_INLINE_FUNCTION void fill_from_deepest_points(ContactGeometry& c, Vec3 r,
   const Vec3 gradient_i = ei.A * Pi, gradient_j = ej.A * (Pj - r);
   const double inverse_gradient_i = 1.0 / norm(gradient_i), inverse_gradient_j = 1.0 / norm(gradient_j);
   const Vec3 difference = inverse_gradient_i * gradient_i - inverse_gradient_j * gradient_j;
-  c.normal = norm2(difference) > 0 ? normalized(difference) : Vec3{0, 0, 1};
+  const bool has_direction = norm2(difference) > 0;
+  c.normal = has_direction ? normalized(difference) : Vec3{0, 0, 1};
   c.deepest_i = Pi;
   c.deepest_j = Pj;
   c.point = 0.5 * (Pi + Pj);
   c.overlap = dot(Pi - Pj, c.normal);
   c.touching = c.overlap > 0;
-  c.radius = radius_from_hessian_determinant(
-      gap_hessian_determinant(ei.A, inverse_gradient_i, ej.A, inverse_gradient_j, c.normal));
+  c.radius = effective_radius_along(ei.A, inverse_gradient_i, ej.A, inverse_gradient_j,
+                                    has_direction ? difference : c.normal);
 }
 
 // A centre lies inside the other ellipsoid: g has no root in (0, 1). Clamp the roots to the ends
