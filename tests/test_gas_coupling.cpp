@@ -147,6 +147,23 @@ TEST(GasCoupling, ForceOnParticlesIsMinusForceOnGasEachStep) {
 
 // Spheres of d_p on a regular lattice, 27 per cell, none crossing a face: uniform porosity
 // 1 - pi/6 * 27 d^3 / dV. Steady gas through the fixed bed: -dp/dz - rho g = n f_d(eps, U/eps)/eps.
+// A uniform packed bed: 27 particles per cell on a cubic lattice, in cell layers [k_begin, k_end)
+// of a column nx cells wide and one cell thick.
+std::vector<PlacedParticle> lattice_bed(int nx, int k_begin, int k_end, double cell) {
+  std::vector<PlacedParticle> placed;
+  for (int k = k_begin; k < k_end; ++k)
+    for (int i = 0; i < nx; ++i)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          for (int c = 0; c < 3; ++c) {
+            PlacedParticle q;
+            q.position = {(i + (a + 0.5) / 3) * cell, (b + 0.5) / 3 * cell, (k + (c + 0.5) / 3) * cell};
+            q.orientation = Quat{1, 0, 0, 0};
+            placed.push_back(q);
+          }
+  return placed;
+}
+
 struct FrozenBedResult {
   double measured, predicted, ergun, eps;
 };
@@ -157,17 +174,7 @@ FrozenBedResult frozen_bed(DragLaw law, double U) {
   p.superficial_velocity = U;
   p.dt = 1e-4;
   p.gravity = {0, 0, -9.81};
-  std::vector<PlacedParticle> placed;
-  for (int k = 2; k < 18; ++k)
-    for (int i = 0; i < 4; ++i)
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-          for (int c = 0; c < 3; ++c) {
-            PlacedParticle q;
-            q.position = {(i + (a + 0.5) / 3) * cell, (b + 0.5) / 3 * cell, (k + (c + 0.5) / 3) * cell};
-            q.orientation = Quat{1, 0, 0, 0};
-            placed.push_back(q);
-          }
+  const std::vector<PlacedParticle> placed = lattice_bed(4, 2, 18, cell);
   const std::vector<Shape> shapes{fluidize::make_spheroid(d, 1.0, 1349.5)};
   fluidize::ShapeTable<TestMemSpace> table(shapes);
   auto particles = make_particles(placed);
@@ -212,18 +219,8 @@ TEST(GasCoupling, BedOnTheDistributorHasAUniformGradientDownToIt) {
   p.superficial_velocity = U;
   p.dt = 1e-4;
   p.gravity = {0, 0, -9.81};
-  std::vector<PlacedParticle> placed;
   const int layers = 12;
-  for (int k = 0; k < layers; ++k)
-    for (int i = 0; i < 4; ++i)
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-          for (int c = 0; c < 3; ++c) {
-            PlacedParticle q;
-            q.position = {(i + (a + 0.5) / 3) * cell, (b + 0.5) / 3 * cell, (k + (c + 0.5) / 3) * cell};
-            q.orientation = Quat{1, 0, 0, 0};
-            placed.push_back(q);
-          }
+  const std::vector<PlacedParticle> placed = lattice_bed(4, 0, layers, cell);
   const std::vector<Shape> shapes{fluidize::make_spheroid(d, 1.0, 1349.5)};
   fluidize::ShapeTable<TestMemSpace> table(shapes);
   auto particles = make_particles(placed);
