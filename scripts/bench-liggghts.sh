@@ -41,19 +41,7 @@ fluidize=build/openmp/apps/fluidize
 
 # --- LIGGGHTS and an MPI launcher from Debian, only when missing (as scripts/install-deps.sh does).
 # --no-install-recommends: the package recommends paraview, which a benchmark does not need.
-missing=()
-for p in liggghts openmpi-bin; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "bench-liggghts: installing ${missing[*]}" >&2
-  sudo_cmd=()
-  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
-  export DEBIAN_FRONTEND=noninteractive
-  "${sudo_cmd[@]}" apt-get update -qq
-  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null ||
-    { echo "bench-liggghts: apt-get install ${missing[*]} failed" >&2; exit 1; }
-fi
+install_missing_packages bench-liggghts liggghts openmpi-bin
 liggghts=$(command -v liggghts || true)
 [[ -n $liggghts ]] || { echo "bench-liggghts: no liggghts binary on PATH after installing (see dpkg -L liggghts)" >&2; exit 1; }
 version=$("$liggghts" -h 2>/dev/null | sed -n 's/.*LIGGGHTS-PUBLIC \([0-9.]*\).*/\1/p' || true)
