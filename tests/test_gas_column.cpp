@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fluid/gas_solver.hpp"
+#include "tests/gas_test_setup.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {
@@ -16,33 +17,13 @@ namespace {
 using fluidize::GasGrid;
 using fluidize::GasParameters;
 using Solver = fluidize::GasSolver<TestExecSpace>;
+using fluidize::testing::host_copy;
+using fluidize::testing::NoParticles;
 
 constexpr double pi = 3.14159265358979323846;
 
 GasParameters channel(int nx, int nz, double width, double height, double U) {
-  GasParameters p;
-  p.grid.lo = {0, 0, 0};
-  p.grid.nx = nx;
-  p.grid.ny = 1;
-  p.grid.nz = nz;
-  p.grid.h = {width / nx, width / nx, height / nz};
-  p.grid.periodic_y = true;
-  p.superficial_velocity = U;
-  p.gravity = {0, 0, 0};
-  return p;
-}
-
-struct NoParticles {
-  Solver::CellView porosity, solid, drag;
-  Solver::CellVecView source;
-  explicit NoParticles(int cells) : porosity("eps", cells), solid("s", cells), drag("B", cells), source("S", cells) {
-    Kokkos::deep_copy(porosity, 1.0);
-  }
-};
-
-std::vector<double> host_copy(const Kokkos::View<double*, TestMemSpace>& v) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  return std::vector<double>(h.data(), h.data() + h.extent(0));
+  return fluidize::testing::gas_column(nx, 1, nz, width, height, U);
 }
 
 // The discrete steady 1-D problem mu (w_{i+1} - 2 w_i + w_{i-1}) / h^2 = G with mirrored ghosts

@@ -12,6 +12,7 @@
 
 #include "fluid/gas_solver.hpp"
 #include "fluid/gas_stencils.hpp"
+#include "tests/gas_test_setup.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {
@@ -21,32 +22,13 @@ using fluidize::GasParameters;
 using Solver = fluidize::GasSolver<TestExecSpace>;
 using Model = fluidize::KEpsilonModel<TestExecSpace>;
 using View = Kokkos::View<double*, TestMemSpace>;
+using fluidize::testing::host_copy;
+using fluidize::testing::NoParticles;
 
 GasParameters column(int nx, int ny, int nz, double width, double height, double U) {
-  GasParameters p;
-  p.grid.lo = {0, 0, 0};
-  p.grid.nx = nx;
-  p.grid.ny = ny;
-  p.grid.nz = nz;
-  p.grid.h = {width / nx, width / nx, height / nz};
-  p.grid.periodic_y = true;
-  p.superficial_velocity = U;
-  p.gravity = {0, 0, 0};
+  GasParameters p = fluidize::testing::gas_column(nx, ny, nz, width, height, U);
   p.k_epsilon = true;
   return p;
-}
-
-struct NoParticles {
-  Solver::CellView porosity, solid, drag;
-  Solver::CellVecView source;
-  explicit NoParticles(int cells) : porosity("eps", cells), solid("s", cells), drag("B", cells), source("S", cells) {
-    Kokkos::deep_copy(porosity, 1.0);
-  }
-};
-
-std::vector<double> host_copy(const View& v) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  return std::vector<double>(h.data(), h.data() + h.extent(0));
 }
 
 View filled(const char* label, int n, double value) {
