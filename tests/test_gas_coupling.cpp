@@ -114,6 +114,33 @@ TEST(GasCoupling, PorosityChangesSmoothlyAsAParticleCrossesAFace) {
   EXPECT_LT(largest_jump, 0.1);       // 256 samples, 1/60 of a cell (1/20 d_p) per move
 }
 
+// Particles held fixed in a gas column: the coupling and the gas built over them, and one
+// coupled gas step (coefficients from the particles, gas step, forces back on the particles).
+struct FixedParticlesInGas {
+  fluidize::ShapeTable<TestMemSpace> table;
+  fluidize::ParticleState<TestMemSpace> particles;
+  Coupling coupling;
+  Gas gas;
+  Kokkos::View<double* [3], TestMemSpace> force;
+  FixedParticlesInGas(const GasParameters& p, DragLaw law, const std::vector<Shape>& shapes,
+                      const std::vector<PlacedParticle>& placed)
+      : table(shapes),
+        particles(make_particles(placed)),
+        coupling(p.grid, p.density, p.viscosity, law, table, particles.size()),
+        gas(p),
+        force("force", particles.size()) {
+    coupling.locate(particles);
+    gas.initialize(coupling.porosity());
+  }
+  fluidize::GasStepReport step() {
+    coupling.exchange_coefficients(particles, gas);
+    const auto report =
+        gas.step(coupling.porosity(), coupling.solid_fraction(), coupling.drag_coefficient(), coupling.drag_source());
+    coupling.particle_forces(particles, gas, force);
+    return report;
+  }
+};
+
 // Newton's third law between the phases: after the gas step the sum of the forces on the
 // particles equals minus what the gas received, to round-off.
 TEST(GasCoupling, ForceOnParticlesIsMinusForceOnGasEachStep) {
@@ -125,19 +152,10 @@ TEST(GasCoupling, ForceOnParticlesIsMinusForceOnGasEachStep) {
     p.superficial_velocity = 0.4;
     p.dt = 2e-4;
     const Vec3 extent{18 * d, 6 * d, 36 * d};
-    auto particles = make_particles(random_particles(400, extent, rng, 0.3));
-    fluidize::ShapeTable<TestMemSpace> table(shapes);
-    Coupling coupling(p.grid, p.density, p.viscosity, DragLaw::hoelzer_sommerfeld, table, particles.size());
-    Gas gas(p);
-    coupling.locate(particles);
-    gas.initialize(coupling.porosity());
-    Kokkos::View<double* [3], TestMemSpace> force("force", particles.size());
+    FixedParticlesInGas fixed(p, DragLaw::hoelzer_sommerfeld, shapes, random_particles(400, extent, rng, 0.3));
     for (int s = 0; s < 5; ++s) {
-      coupling.exchange_coefficients(particles, gas);
-      const auto report = gas.step(coupling.porosity(), coupling.solid_fraction(), coupling.drag_coefficient(), coupling.drag_source());
-      ASSERT_TRUE(report.cg_converged);
-      coupling.particle_forces(particles, gas, force);
-      const auto t = coupling.totals(gas);
+      ASSERT_TRUE(fixed.step().cg_converged);
+      const auto t = fixed.coupling.totals(fixed.gas);
       const double scale = fluidize::norm(t.drag) + fluidize::norm(t.pressure);
       ASSERT_GT(scale, 0);
       EXPECT_LT(fluidize::norm(t.on_particles + t.on_gas), 1e-12 * scale) << "ny " << ny << " step " << s;
@@ -176,17 +194,9 @@ FrozenBedResult frozen_bed(DragLaw law, double U) {
   p.gravity = {0, 0, -9.81};
   const std::vector<PlacedParticle> placed = lattice_bed(4, 2, 18, cell);
   const std::vector<Shape> shapes{fluidize::make_spheroid(d, 1.0, 1349.5)};
-  fluidize::ShapeTable<TestMemSpace> table(shapes);
-  auto particles = make_particles(placed);
-  Coupling coupling(p.grid, p.density, p.viscosity, law, table, particles.size());
-  Gas gas(p);
-  coupling.locate(particles);
-  gas.initialize(coupling.porosity());
-  Kokkos::View<double* [3], TestMemSpace> force("force", particles.size());
-  for (int s = 0; s < 300; ++s) {
-    coupling.exchange_coefficients(particles, gas);
-    gas.step(coupling.porosity(), coupling.solid_fraction(), coupling.drag_coefficient(), coupling.drag_source());
-  }
+  FixedParticlesInGas bed(p, law, shapes, placed);
+  for (int s = 0; s < 300; ++s) bed.step();
+  const Gas& gas = bed.gas;
   const int k1 = 6, k2 = 14;
   FrozenBedResult r;
   const std::vector<double> layer = gas.layer_mean_pressures();
@@ -222,18 +232,9 @@ TEST(GasCoupling, BedOnTheDistributorHasAUniformGradientDownToIt) {
   const int layers = 12;
   const std::vector<PlacedParticle> placed = lattice_bed(4, 0, layers, cell);
   const std::vector<Shape> shapes{fluidize::make_spheroid(d, 1.0, 1349.5)};
-  fluidize::ShapeTable<TestMemSpace> table(shapes);
-  auto particles = make_particles(placed);
-  Coupling coupling(p.grid, p.density, p.viscosity, DragLaw::ergun_wen_yu, table, particles.size());
-  Gas gas(p);
-  coupling.locate(particles);
-  gas.initialize(coupling.porosity());
-  Kokkos::View<double* [3], TestMemSpace> force("force", particles.size());
-  for (int s = 0; s < 300; ++s) {
-    coupling.exchange_coefficients(particles, gas);
-    gas.step(coupling.porosity(), coupling.solid_fraction(), coupling.drag_coefficient(), coupling.drag_source());
-  }
-  coupling.particle_forces(particles, gas, force);
+  FixedParticlesInGas bed(p, DragLaw::ergun_wen_yu, shapes, placed);
+  for (int s = 0; s < 300; ++s) bed.step();
+  const Gas& gas = bed.gas;
   const std::vector<double> layer = gas.layer_mean_pressures();
   const double head = p.density * 9.81;
   const double first = (layer[0] - layer[1]) / cell - head;
@@ -243,7 +244,7 @@ TEST(GasCoupling, BedOnTheDistributorHasAUniformGradientDownToIt) {
   const double z_probe = (probe + 0.5) * cell;
   const double drop = 1.5 * layer[0] - 0.5 * layer[1] - layer[probe] - head * z_probe;
   const double area = p.grid.nx * p.grid.h.x * p.grid.ny * p.grid.h.y;
-  const fluidize::CouplingTotals totals = coupling.totals(gas);
+  const fluidize::CouplingTotals totals = bed.coupling.totals(gas);
   EXPECT_NEAR(drop * area / totals.on_particles.z, 1.0, 0.01);
   const double e = 1 - 27 * shapes[0].volume / p.grid.cell_volume();
   const double ergun = 150 * p.viscosity * (1 - e) * (1 - e) * U / (e * e * e * d * d) +
