@@ -56,6 +56,26 @@ KOKKOS_FORCEINLINE_FUNCTION PairLoad contact_load(const HertzMindlin& law, doubl
   return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i, cross(arm_j, -c.force_i) - c.rolling_torque_i};
 }
 
+// The per-pair outputs of the pair kernels, indexed by pair.
+template <class MemorySpace>
+struct PairRecord {
+  Kokkos::View<double* [3], MemorySpace> force, torque_i, torque_j, tangential;
+  Kokkos::View<double* [2], MemorySpace> warm;
+  Kokkos::View<double*, MemorySpace> overlap_ratio;
+  Kokkos::View<int*, MemorySpace> touching;
+
+  // A pair not in contact: no force or torque, no tangential history, a cold GP start.
+  KOKKOS_INLINE_FUNCTION void separated(int p) const {
+    store3(tangential, p, Vec3{});
+    warm(p, 0) = warm(p, 1) = -1;
+    touching(p) = 0;
+    overlap_ratio(p) = 0;
+    store3(force, p, Vec3{});
+    store3(torque_i, p, Vec3{});
+    store3(torque_j, p, Vec3{});
+  }
+};
+
 KOKKOS_INLINE_FUNCTION double effective_mass(const Shape& si, const Shape& sj) {
   return si.mass * sj.mass / (si.mass + sj.mass);
 }
@@ -285,13 +305,8 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
   auto v = particles_.velocity;
   auto shape = particles_.shape;
   auto table = shapes_.device;
-  auto force = pair_force_;
-  auto torque_i = pair_torque_i_;
-  auto torque_j = pair_torque_j_;
-  auto tangential = pair_tangential_;
-  auto warm = pair_warm_start_;
-  auto overlap_ratio = pair_overlap_ratio_;
-  auto touching = pair_touching_;
+  const PairRecord<memory_space> record{pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
+                                       pair_warm_start_, pair_overlap_ratio_, pair_touching_};
   auto omega = angular_velocity_;
   auto sphere_pairs = sphere_pairs_;
   const int num_shapes = shapes_.size();
@@ -310,25 +325,19 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
           const Vec3 n = r / distance;
           const Vec3 point = 0.5 * (radius_i * n + (r - radius_j * n));
           const SpherePair& pair = sphere_pairs(shape(i) * num_shapes + shape(j));
-          Vec3 spring = load3(tangential, p);
+          Vec3 spring = load3(record.tangential, p);
           const PairLoad load = contact_load(law, overlap, pair.radius, n, point, r, pair.mass, load3(v, i),
                                              load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
-          store3(tangential, p, spring);
+          store3(record.tangential, p, spring);
           // The GP roots of a sphere contact are never solved for: the history keeps them at 0.
-          warm(p, 0) = warm(p, 1) = 0;
-          touching(p) = 1;
-          overlap_ratio(p) = overlap / kx::fmin(si.equivalent_diameter, sj.equivalent_diameter);
-          store3(force, p, load.force_i);
-          store3(torque_i, p, load.torque_i);
-          store3(torque_j, p, load.torque_j);
+          record.warm(p, 0) = record.warm(p, 1) = 0;
+          record.touching(p) = 1;
+          record.overlap_ratio(p) = overlap / kx::fmin(si.equivalent_diameter, sj.equivalent_diameter);
+          store3(record.force, p, load.force_i);
+          store3(record.torque_i, p, load.torque_i);
+          store3(record.torque_j, p, load.torque_j);
         } else {
-          store3(tangential, p, Vec3{});
-          warm(p, 0) = warm(p, 1) = -1;
-          touching(p) = 0;
-          overlap_ratio(p) = 0;
-          store3(force, p, Vec3{});
-          store3(torque_i, p, Vec3{});
-          store3(torque_j, p, Vec3{});
+          record.separated(p);
         }
       });
 }
@@ -344,13 +353,8 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   auto v = particles_.velocity;
   auto shape = particles_.shape;
   auto table = shapes_.device;
-  auto force = pair_force_;
-  auto torque_i = pair_torque_i_;
-  auto torque_j = pair_torque_j_;
-  auto tangential = pair_tangential_;
-  auto warm = pair_warm_start_;
-  auto overlap_ratio = pair_overlap_ratio_;
-  auto touching = pair_touching_;
+  const PairRecord<memory_space> record{pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
+                                       pair_warm_start_, pair_overlap_ratio_, pair_touching_};
   auto shape_A = shape_A_;
   auto shape_Q = shape_Q_;
   auto omega = angular_velocity_;
@@ -369,9 +373,9 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
         const Shape& si = table(shape(i));
         const Shape& sj = table(shape(j));
         const Vec3 r = box.displacement(load3(x, i), load3(x, j));
-        touching(p) = 0;
+        record.touching(p) = 0;
         cohesive(p) = 0;
-        overlap_ratio(p) = 0;
+        record.overlap_ratio(p) = 0;
         const double reach = si.bounding_radius + sj.bounding_radius + range;
         const bool both_spheres = is_sphere(si) && is_sphere(sj);
         // Separating axis along the line of centres: the projections of the two ellipsoids on r
@@ -389,12 +393,8 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
         if (out_of_reach) {
           // Most candidates of elongated shapes end here, before any ContactGeometry is
           // zero-filled (that alone was a tenth of the kernel).
-          store3(tangential, p, Vec3{});
-          warm(p, 0) = warm(p, 1) = -1;
+          record.separated(p);
           store3(vdw_normal, p, Vec3{});
-          store3(force, p, Vec3{});
-          store3(torque_i, p, Vec3{});
-          store3(torque_j, p, Vec3{});
           return;
         }
         Vec3 f_i{}, t_i{}, t_j{};
@@ -405,25 +405,25 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
             both_spheres ? detect_sphere_contact(r, si.semi_axes.x, sj.semi_axes.x)
             : solve      ? detect_contact(r, EllipsoidFrame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)},
                                           EllipsoidFrame{load_symmetric(shape_A, j), load_symmetric(shape_Q, j)},
-                                          warm(p, 0), warm(p, 1))
+                                          record.warm(p, 0), record.warm(p, 1))
                          : ContactGeometry{};
         if (solve) flag_sum += (g.hit_iteration_cap ? 1LL : 0LL) + (g.deep_overlap ? (1LL << 32) : 0LL);
         const bool in_range = !both_spheres || norm(r) - si.semi_axes.x - sj.semi_axes.x < range || g.touching;
         if (g.touching) {
-          warm(p, 0) = g.s_i;
-          warm(p, 1) = g.s_j;
-          touching(p) = 1;
-          overlap_ratio(p) = g.overlap / kx::fmin(si.equivalent_diameter, sj.equivalent_diameter);
-          Vec3 spring = load3(tangential, p);
+          record.warm(p, 0) = g.s_i;
+          record.warm(p, 1) = g.s_j;
+          record.touching(p) = 1;
+          record.overlap_ratio(p) = g.overlap / kx::fmin(si.equivalent_diameter, sj.equivalent_diameter);
+          Vec3 spring = load3(record.tangential, p);
           const PairLoad load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, effective_mass(si, sj),
                                              load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
-          store3(tangential, p, spring);
+          store3(record.tangential, p, spring);
           f_i = load.force_i;
           t_i = load.torque_i;
           t_j = load.torque_j;
         } else {
-          store3(tangential, p, Vec3{});
-          warm(p, 0) = warm(p, 1) = -1;
+          store3(record.tangential, p, Vec3{});
+          record.warm(p, 0) = record.warm(p, 1) = -1;
         }
         Vec3 next_normal{};
         if (cohesion && in_range) {
@@ -440,9 +440,9 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
           }
         }
         store3(vdw_normal, p, next_normal);
-        store3(force, p, f_i);
-        store3(torque_i, p, t_i);
-        store3(torque_j, p, t_j);
+        store3(record.force, p, f_i);
+        store3(record.torque_i, p, t_i);
+        store3(record.torque_j, p, t_j);
       },
       packed_flags);
   iteration_cap_hits_ += packed_flags & 0xffffffffLL;
