@@ -14,7 +14,8 @@ namespace {
 const std::vector<std::string> dem_columns = {
     "time",           "step",           "kinetic_energy", "kinetic_energy_per_weight", "max_speed",
     "contacts",       "wall_contacts",  "mean_coordination", "max_overlap_ratio",       "outside_domain",
-    "pair_list_builds", "iteration_cap_hits", "deep_overlaps", "cohesive_pairs"};
+    "pair_list_builds", "iteration_cap_hits", "deep_overlaps", "cohesive_pairs", "floor_force_z",
+    "wall_force_z",   "momentum_z"};
 
 // With a gas section: the latest gas step's measurements (zeros before the gas starts).
 const std::vector<std::string> gas_columns = {
@@ -81,38 +82,63 @@ double ergun_pressure_drop(double U, double eps, double H, double d, double dens
 
 namespace {
 
-// Mean and standard deviation of the samples of one level over the second half of its time.
+// Means over the second half of a level's samples (all samples for level < 0), the pressure
+// drop's standard deviation, and the rate of change of the particles' momentum over that window.
 struct LevelAverage {
   double time_from = 0, pressure_drop = 0, pressure_drop_std = 0, bed_height = 0, bed_porosity = 0;
+  double gas_force_z = 0, floor_force_z = 0, wall_force_z = 0, momentum_rate_z = 0;
   int samples = 0;
 };
 
-LevelAverage average_level(const GasPhaseRecord& r, int level) {
+LevelAverage average_level(const std::vector<GasSample>& samples, int level) {
   LevelAverage a;
-  double t0 = 0, t1 = 0;
-  bool any = false;
-  for (std::size_t k = 0; k < r.sample_time.size(); ++k)
-    if (static_cast<int>(r.sample_level[k]) == level) {
-      if (!any) t0 = r.sample_time[k];
-      t1 = r.sample_time[k];
-      any = true;
+  auto in_level = [&](const GasSample& g) { return level < 0 || static_cast<int>(g.level) == level; };
+  const GasSample* first = nullptr;
+  const GasSample* last = nullptr;
+  for (const GasSample& g : samples)
+    if (in_level(g)) {
+      if (!first) first = &g;
+      last = &g;
     }
-  if (!any) return a;
-  a.time_from = 0.5 * (t0 + t1);
+  if (!first) return a;
+  a.time_from = 0.5 * (first->time + last->time);
+  const GasSample* from = nullptr;
   double sum2 = 0;
-  for (std::size_t k = 0; k < r.sample_time.size(); ++k)
-    if (static_cast<int>(r.sample_level[k]) == level && r.sample_time[k] >= a.time_from) {
-      a.pressure_drop += r.sample_pressure_drop[k];
-      sum2 += r.sample_pressure_drop[k] * r.sample_pressure_drop[k];
-      a.bed_height += r.sample_bed_height[k];
-      a.bed_porosity += r.sample_bed_porosity[k];
+  for (const GasSample& g : samples)
+    if (in_level(g) && g.time >= a.time_from) {
+      if (!from) from = &g;
+      a.pressure_drop += g.pressure_drop;
+      sum2 += g.pressure_drop * g.pressure_drop;
+      a.bed_height += g.bed_height;
+      a.bed_porosity += g.bed_porosity;
+      a.gas_force_z += g.gas_force_z;
+      a.floor_force_z += g.floor_force_z;
+      a.wall_force_z += g.wall_force_z;
       ++a.samples;
     }
-  a.pressure_drop /= a.samples;
-  a.bed_height /= a.samples;
-  a.bed_porosity /= a.samples;
-  a.pressure_drop_std = std::sqrt(std::fmax(0.0, sum2 / a.samples - a.pressure_drop * a.pressure_drop));
+  const double n = a.samples;
+  a.pressure_drop /= n;
+  a.bed_height /= n;
+  a.bed_porosity /= n;
+  a.gas_force_z /= n;
+  a.floor_force_z /= n;
+  a.wall_force_z /= n;
+  a.pressure_drop_std = std::sqrt(std::fmax(0.0, sum2 / n - a.pressure_drop * a.pressure_drop));
+  if (last->time > from->time) a.momentum_rate_z = (last->momentum_z - from->momentum_z) / (last->time - from->time);
   return a;
+}
+
+// The particles' vertical momentum balance over an averaging window, in units of their weight:
+// gas force + wall forces - weight = rate of change of momentum; the residual is what sampling
+// the forces once per gas step misses.
+void set_momentum_balance(JsonObject& o, const LevelAverage& a, double weight) {
+  if (!(weight > 0)) return;
+  o.set("gas_force_over_weight", a.gas_force_z / weight)
+      .set("floor_force_over_weight", a.floor_force_z / weight)
+      .set("side_wall_force_over_weight", (a.wall_force_z - a.floor_force_z) / weight)
+      .set("momentum_rate_over_weight", a.momentum_rate_z / weight)
+      .set("momentum_balance_residual_over_weight",
+           (a.gas_force_z + a.wall_force_z - a.momentum_rate_z) / weight - 1.0);
 }
 
 }  // namespace
@@ -128,25 +154,20 @@ JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDem
       .set("gas_dt_s", coupler.gas().parameters().dt).set("dem_steps_per_gas_step", c.gas.dem_steps_per_gas_step)
       .set("probe_height_m", coupler.settings().probe_height).set("started", r.active)
       .set("start_time_s", r.start_time).set("gas_steps", coupler.gas().steps());
-  double buoyant_weight = 0;
-  for (std::size_t k = 0; k < pc.shapes.size(); ++k)
+  double buoyant_weight = 0, weight = 0;
+  for (std::size_t k = 0; k < pc.shapes.size(); ++k) {
     buoyant_weight += pc.counts[k] * (pc.shapes[k].mass - c.gas.density * pc.shapes[k].volume) * norm(c.gravity);
+    weight += pc.counts[k] * pc.shapes[k].mass * norm(c.gravity);
+  }
   const double area = c.domain.width * c.domain.thickness;
   g.set("bed_buoyant_weight_per_area_Pa", buoyant_weight / area);
-  if (r.active && !r.sample_time.empty()) {
-    const double t_half = 0.5 * (r.start_time + r.sample_time.back());
-    double sum = 0;
-    int count = 0;
-    for (std::size_t k = 0; k < r.sample_time.size(); ++k)
-      if (r.sample_time[k] >= t_half) {
-        sum += r.sample_pressure_drop[k];
-        ++count;
-      }
-    const double mean = count ? sum / count : 0.0;
+  if (r.active && !r.samples.empty()) {
+    const LevelAverage all = average_level(r.samples, -1);
     const CouplingMeasurement& m = coupler.last();
-    g.set("mean_pressure_drop_dynamic_Pa", mean).set("averaged_from_s", t_half)
-        .set("pressure_drop_over_bed_weight", buoyant_weight > 0 ? mean * area / buoyant_weight : 0.0)
-        .set("last_pressure_drop_Pa", m.pressure_drop).set("last_gas_force_z_N", m.gas_force_z)
+    g.set("mean_pressure_drop_dynamic_Pa", all.pressure_drop).set("averaged_from_s", all.time_from)
+        .set("pressure_drop_over_bed_weight", buoyant_weight > 0 ? all.pressure_drop * area / buoyant_weight : 0.0);
+    set_momentum_balance(g, all, weight);
+    g.set("last_pressure_drop_Pa", m.pressure_drop).set("last_gas_force_z_N", m.gas_force_z)
         .set("bed_height_m", m.bed_height).set("bed_porosity", m.bed_porosity)
         .set("continuity_residual_per_s", m.step.continuity_residual)
         .set("momentum_imbalance", m.momentum_imbalance);
@@ -159,7 +180,7 @@ JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDem
     if (one_spheroid) ergun_d = s.equivalent_diameter * spheroid_sphericity(s.semi_axes.x, s.semi_axes.z);
     std::vector<JsonObject> levels;
     for (int j = 0; j < static_cast<int>(sweep.velocities.size()); ++j) {
-      const LevelAverage a = average_level(r, j);
+      const LevelAverage a = average_level(r.samples, j);
       if (a.samples == 0) break;  // not reached (the run stopped early)
       JsonObject level;
       const double U = sweep.velocities[j];
@@ -169,6 +190,7 @@ JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDem
           .set("mean_pressure_drop_dynamic_Pa", a.pressure_drop).set("pressure_drop_std_Pa", a.pressure_drop_std)
           .set("pressure_drop_over_bed_weight", buoyant_weight > 0 ? a.pressure_drop * area / buoyant_weight : 0.0)
           .set("bed_height_m", a.bed_height).set("bed_porosity", a.bed_porosity);
+      set_momentum_balance(level, a, weight);
       if (ergun_d > 0) {
         const double ergun =
             ergun_pressure_drop(U, a.bed_porosity, a.bed_height, ergun_d, c.gas.density, c.gas.viscosity);

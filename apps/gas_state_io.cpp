@@ -30,11 +30,10 @@ void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseReco
                                            m.step.continuity_residual, m.step.max_cfl,
                                            m.step.turbulence.max_viscosity_ratio,
                                            double(m.step.turbulence.limited_cells), m.superficial_velocity};
-  c.real_arrays["gas_sample_time"] = record.sample_time;
-  c.real_arrays["gas_sample_pressure_drop"] = record.sample_pressure_drop;
-  c.real_arrays["gas_sample_bed_height"] = record.sample_bed_height;
-  c.real_arrays["gas_sample_bed_porosity"] = record.sample_bed_porosity;
-  c.real_arrays["gas_sample_level"] = record.sample_level;
+  std::vector<double>& samples = c.real_arrays["gas_samples"];  // GasSample::fields per gas step
+  for (const GasSample& g : record.samples)
+    samples.insert(samples.end(), {g.time, g.level, g.pressure_drop, g.bed_height, g.bed_porosity, g.gas_force_z,
+                                   g.floor_force_z, g.wall_force_z, g.momentum_z});
 }
 
 
@@ -75,11 +74,13 @@ bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& r
   m.step.turbulence.max_viscosity_ratio = v[12];
   m.step.turbulence.limited_cells = static_cast<int>(v[13]);
   m.superficial_velocity = v[14];
-  record.sample_time = checkpoint_entry(c.real_arrays, "gas_sample_time");
-  record.sample_pressure_drop = checkpoint_entry(c.real_arrays, "gas_sample_pressure_drop");
-  record.sample_bed_height = checkpoint_entry(c.real_arrays, "gas_sample_bed_height");
-  record.sample_bed_porosity = checkpoint_entry(c.real_arrays, "gas_sample_bed_porosity");
-  record.sample_level = checkpoint_entry(c.real_arrays, "gas_sample_level");
+  const std::vector<double>& samples = checkpoint_entry(c.real_arrays, "gas_samples");
+  if (samples.size() % GasSample::fields != 0) throw std::runtime_error("checkpoint: gas_samples has the wrong length");
+  record.samples.clear();
+  for (std::size_t k = 0; k < samples.size(); k += GasSample::fields) {
+    const double* x = &samples[k];
+    record.samples.push_back({x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]});
+  }
   return true;
 }
 

@@ -10,13 +10,24 @@
 namespace fluidize {
 
 // Where the gas phase stands in a run, besides the fields.
+// One gas step's measurements, kept for the averages of summary.json: the pressure drop and
+// the bed, and the bed's vertical momentum balance (gas force + wall force - weight = dP/dt).
+struct GasSample {
+  double time = 0;
+  double level = 0;                  // the sweep level (0 without a sweep)
+  double pressure_drop = 0;          // dynamic [Pa]
+  double bed_height = 0, bed_porosity = 0;
+  double gas_force_z = 0;            // on all particles [N]
+  double floor_force_z = 0, wall_force_z = 0;  // the floor's and all walls' on the particles [N]
+  double momentum_z = 0;             // of all particles [kg m/s]
+  static constexpr int fields = 9;
+};
+
 struct GasPhaseRecord {
   bool active = false;
   long long start_step = 0;
   double start_time = 0;
-  // Every gas step since the start: time, dynamic pressure drop, bed height and porosity.
-  std::vector<double> sample_time, sample_pressure_drop, sample_bed_height, sample_bed_porosity;
-  std::vector<double> sample_level;  // the sweep level of each sample (0 without a sweep)
+  std::vector<GasSample> samples;    // every gas step since the start
 };
 
 void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseRecord& record);

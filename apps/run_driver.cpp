@@ -209,7 +209,8 @@ int run_case(const RunOptions& opt) {
   if (first_step == 0) {
     row({0, 0, diag.kinetic_energy, diag.kinetic_energy / weight_scale, diag.max_speed, double(diag.contacts),
          double(diag.wall_contacts), 0.0, diag.max_overlap_ratio, double(diag.outside_domain),
-         double(solver.list_builds()), 0.0, 0.0, double(diag.cohesive_pairs)});
+         double(solver.list_builds()), 0.0, 0.0, double(diag.cohesive_pairs), diag.floor_force_z,
+         diag.wall_force_z, diag.momentum_z});
     write_snapshot_now();
   }
   int last_outside = diag.outside_domain;
@@ -231,11 +232,6 @@ int run_case(const RunOptions& opt) {
       if (gas_record.active && coupler->due(step - gas_record.start_step)) {
         coupler->couple();
         gas_step = true;
-        gas_record.sample_time.push_back(solver.time());
-        gas_record.sample_pressure_drop.push_back(coupler->last().pressure_drop_dynamic);
-        gas_record.sample_bed_height.push_back(coupler->last().bed_height);
-        gas_record.sample_bed_porosity.push_back(coupler->last().bed_porosity);
-        gas_record.sample_level.push_back(sweep.active() ? sweep.level_of_step(coupler->gas().steps()) : 0);
         const std::string failure = gas_guard_failure(coupler->last());
         if (!failure.empty()) {
           std::ostringstream what;
@@ -253,11 +249,18 @@ int run_case(const RunOptions& opt) {
       const bool check_now = step % cad.check == 0 || step == cad.end || gas_step;
       if (check_now) {
         diag = solver.diagnostics();
+        if (gas_step) {
+          const CouplingMeasurement& m = coupler->last();
+          const double level = sweep.active() ? sweep.level_of_step(coupler->gas().steps()) : 0;
+          gas_record.samples.push_back({solver.time(), level, m.pressure_drop_dynamic, m.bed_height, m.bed_porosity,
+                                        m.gas_force_z, diag.floor_force_z, diag.wall_force_z, diag.momentum_z});
+        }
         const double ke_per_weight = diag.kinetic_energy / weight_scale;
         row({solver.time(), double(step), diag.kinetic_energy, ke_per_weight, diag.max_speed, double(diag.contacts),
              double(diag.wall_contacts), n ? 2.0 * diag.contacts / n : 0.0, diag.max_overlap_ratio,
              double(diag.outside_domain), double(solver.list_builds()), double(diag.iteration_cap_hits),
-             double(diag.deep_overlaps), double(diag.cohesive_pairs)});
+             double(diag.deep_overlaps), double(diag.cohesive_pairs), diag.floor_force_z, diag.wall_force_z,
+             diag.momentum_z});
         if (guard_fired(diag, config)) {
           stop_for_inspection(describe_guard_failure(diag, solver, pc, config));
           break;

@@ -103,6 +103,7 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
   wall_history_ = View<double* [wall_count][3]>("wall_history", n);
   wall_touching_ = View<int*>("wall_touching", n);
   wall_overlap_ratio_ = View<double*>("wall_overlap_ratio", n);
+  wall_force_z_ = View<double* [2]>("wall_force_z", n);
   coordination_ = View<int*>("coordination", n);
   external_force_ = View<double* [3]>("external_force", n);
   shape_A_ = View<double* [6]>("shape_A", n);
@@ -472,6 +473,7 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
   auto wall_history = wall_history_;
   auto wall_touching = wall_touching_;
   auto wall_overlap_ratio = wall_overlap_ratio_;
+  auto wall_force_z = wall_force_z_;
   auto coordination = coordination_;
   auto shape_A = shape_A_;
   auto shape_Q = shape_Q_;
@@ -508,7 +510,9 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
         const Vec3 wi = load3(omega, i);
         int touching_walls = 0;
         double worst = 0;
+        double floor_z = 0, walls_z = 0;
         for (int w = 0; w < wall_count; ++w) {
+          Vec3 from_wall{};
           const Vec3 history{wall_history(i, w, 0), wall_history(i, w, 1), wall_history(i, w, 2)};
           Vec3 updated{};
           if (walls.active[w] && dot(c - walls.point[w], walls.normal[w]) < s.bounding_radius + wall_range) {
@@ -521,21 +525,26 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
               const ContactResponse r =
                   law.evaluate(wc.overlap, wc.radius, s.mass, wc.normal, v_rel, wi, history, dt);
               updated = r.tangential_displacement;
-              fi += r.force_i;
+              from_wall += r.force_i;
               ti += cross(wc.point, r.force_i) + r.rolling_torque_i;
               ++touching_walls;
               worst = kx::fmax(worst, wc.overlap / s.equivalent_diameter);
             }
             if (wall_cohesion) {
               const VdwWallResult attraction = van_der_waals_wall(vdw, wc, s.semi_axes);
-              fi += attraction.force;
+              from_wall += attraction.force;
               ti += attraction.torque;
             }
           }
+          fi += from_wall;
+          walls_z += from_wall.z;
+          if (w == wall_z_lo) floor_z = from_wall.z;
           for (int k = 0; k < 3; ++k) wall_history(i, w, k) = updated[k];
         }
         wall_touching(i) = touching_walls;
         wall_overlap_ratio(i) = worst;
+        wall_force_z(i, 0) = floor_z;
+        wall_force_z(i, 1) = walls_z;
         store3(f, i, fi);
         store3(torque, i, ti);
       });
@@ -565,6 +574,13 @@ DemDiagnostics DemSolver<ExecSpace>::diagnostics() {
   Kokkos::parallel_reduce(
       "dem::max_speed", Range(0, n), KOKKOS_LAMBDA(const int i, double& m) { m = kx::fmax(m, norm(load3(v, i))); },
       Kokkos::Max<double>(d.max_speed));
+  auto wall_force_z = wall_force_z_;
+  d.floor_force_z = deterministic_sum<ExecSpace>(
+      "dem::floor_force_z", n, KOKKOS_LAMBDA(const int i) { return wall_force_z(i, 0); });
+  d.wall_force_z = deterministic_sum<ExecSpace>(
+      "dem::wall_force_z", n, KOKKOS_LAMBDA(const int i) { return wall_force_z(i, 1); });
+  d.momentum_z = deterministic_sum<ExecSpace>(
+      "dem::momentum_z", n, KOKKOS_LAMBDA(const int i) { return table(shape(i)).mass * v(i, 2); });
   Kokkos::parallel_reduce(
       "dem::wall_contacts", Range(0, n), KOKKOS_LAMBDA(const int i, int& c) { c += wall_touching(i); },
       d.wall_contacts);

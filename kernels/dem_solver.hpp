@@ -39,6 +39,11 @@ struct DemDiagnostics {
   int contacts = 0;                 // touching particle pairs
   int cohesive_pairs = 0;           // pairs held only by van der Waals (gap in (0, h_max))
   int wall_contacts = 0;
+  // Vertical force the walls exert on the particles [N], floor alone and all walls together
+  // (the side walls' share is friction): with the gas force, it closes the bed's momentum balance.
+  double floor_force_z = 0;
+  double wall_force_z = 0;
+  double momentum_z = 0;            // sum of m v_z [kg m/s]
   double max_overlap_ratio = 0;     // largest overlap / smaller d_p over pairs and walls
   int outside_domain = 0;           // centres outside the box (counted, never dropped)
   long long iteration_cap_hits = 0; // cumulative narrow-phase pairs that hit the Newton cap
@@ -155,6 +160,7 @@ class DemSolver {
   View<double* [wall_count][3]> wall_history_;
   View<int*> wall_touching_;
   View<double*> wall_overlap_ratio_;
+  View<double* [2]> wall_force_z_;  // per particle: floor's z force, all walls' z force
   View<int*> coordination_;
   View<double* [3]> external_force_;  // per particle, added to every force evaluation (the gas's)
 

@@ -321,4 +321,74 @@ TEST(DemPhysics, FreeRotationKeepsAngularMomentumAndEnergy) {
   EXPECT_NEAR(norm(h.orientation[0]), 1.0, 1e-14);
 }
 
+// The walls' force is what closes the particles' momentum balance: velocity Verlet gives
+// P_{n+1} - P_n = dt/2 (F_n + F_{n+1}) with F = wall force - M g, the pair forces cancelling, so
+// the reported wall force must carry every wall contact (floor, side walls, lid, wall cohesion)
+// exactly. Spheroids of three shapes thrown into a closed box, every step checked.
+TEST(DemPhysics, WallForcesCloseTheParticlesMomentumBalance) {
+  const double d = 1e-3, g = 9.81;
+  const std::vector<Shape> shapes = {make_spheroid(d, 1.0, density), make_spheroid(d, 2.0, density),
+                                     make_spheroid(d, 0.5, density)};
+  for (bool cohesion : {false, true}) {
+    DemParameters p;
+    p.box = fluidize::testing::open_box({0, 0, 0}, {7 * d, 5 * d, 8 * d});
+    p.box.lid = true;
+    p.material = elastic_material(0.3);
+    p.material.rolling_friction = 0.02 * d;
+    p.gravity = {0, 0, -g};
+    p.dt = 0.2 * time_step_bounds(shapes, p.material, 1.0).critical_time;
+    p.skin = 0.1 * d;
+    if (cohesion) {
+      p.vdw.hamaker = 1e-19;  // strong enough to matter for 1 mm within its range
+      p.vdw.h_max = 2e-6;
+    }
+    std::vector<PlacedParticle> placed;
+    for (int k = 0; k < 12; ++k) {
+      const Vec3 c{(1.2 + 2.2 * (k % 3)) * d, (1.2 + 2.2 * ((k / 3) % 2)) * d, (1.2 + 2.0 * (k / 6)) * d};
+      const Vec3 v{0.4 * std::sin(1.7 * k), 0.4 * std::cos(2.3 * k), 0.3 * std::sin(0.9 * k + 1)};
+      placed.push_back({k % 3, c, axis_angle(normalized(Vec3{1.0 + k, 2.0, 3.0 - k}), 0.3 * k), v, {}});
+    }
+    Solver solver(p, shapes, fluidize::testing::make_particles(placed));
+    solver.initialize();
+    double mass = 0;
+    for (const PlacedParticle& q : placed) mass += shapes[q.shape].mass;
+    DemDiagnostics before = solver.diagnostics();
+    double worst = 0, side_peak = 0, lid_or_floor_peak = 0;
+    const int steps = static_cast<int>(0.03 / p.dt);
+    for (int n = 0; n < steps; ++n) {
+      solver.step();
+      const DemDiagnostics after = solver.diagnostics();
+      const double predicted =
+          0.5 * p.dt * (before.wall_force_z + after.wall_force_z) - p.dt * mass * g;
+      worst = std::fmax(worst, std::abs(after.momentum_z - before.momentum_z - predicted) / (mass * g * p.dt));
+      side_peak = std::fmax(side_peak, std::abs(after.wall_force_z - after.floor_force_z));
+      lid_or_floor_peak = std::fmax(lid_or_floor_peak, std::abs(after.floor_force_z));
+      before = after;
+    }
+    EXPECT_LT(worst, 1e-6) << "momentum change vs wall force and weight, cohesion " << cohesion;
+    // Not a vacuous check: the walls pushed hard, side walls included.
+    EXPECT_GT(side_peak, 0.5 * mass * g) << "cohesion " << cohesion;
+    EXPECT_GT(lid_or_floor_peak, 2 * mass * g) << "cohesion " << cohesion;
+  }
+}
+
+// At rest on the floor, the floor carries the weight and no other wall is touched.
+TEST(DemPhysics, FloorCarriesTheWeightOfASphereAtRest) {
+  const double d = 1e-3, g = 9.81;
+  const Shape s = make_spheroid(d, 1.0, density);
+  DemParameters p;
+  p.box = fluidize::testing::open_box({0, 0, 0}, {10 * d, 10 * d, 10 * d});
+  p.material = elastic_material(0.3);
+  p.gravity = {0, 0, -g};
+  p.dt = 0.2 * time_step_bounds({s}, p.material, 0.1).critical_time;
+  p.skin = 0.1 * d;
+  Solver solver(p, {s}, fluidize::testing::make_particles({{0, {5 * d, 5 * d, 0.5 * d}, Quat{}, {}, {}}}));
+  solver.initialize();
+  for (int i = 0; i < static_cast<int>(0.05 / p.dt); ++i) solver.step();
+  const DemDiagnostics diag = solver.diagnostics();
+  EXPECT_NEAR(diag.floor_force_z / (s.mass * g), 1.0, 1e-6);
+  EXPECT_EQ(diag.wall_force_z, diag.floor_force_z);
+  EXPECT_NEAR(diag.momentum_z / (s.mass * 1e-3), 0.0, 1e-6);
+}
+
 }  // namespace
