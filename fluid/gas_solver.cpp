@@ -109,7 +109,8 @@ void GasSolver<ExecSpace>::initialize(CellView porosity) {
 }
 
 // B, S and s on the interior faces: each cell's value shared among its coupling faces along d,
-// the adjoint of the particles reading a cell's velocity as the mean over those faces. A cell
+// the adjoint of the particles reading a cell's velocity as the mean over those faces of
+// eps_f u_f / eps_c (B takes the factor eps_f / eps_c too, S and s do not). A cell
 // beside a boundary has one coupling face, which takes its whole share: that face's momentum
 // control volume reaches to the boundary (volume factor w = sum of shares, 1.5 there, 1 inside),
 // so the per-volume coefficients are the shares' weighted means (a true solid fraction) and the
@@ -118,6 +119,7 @@ template <class ExecSpace>
 void GasSolver<ExecSpace>::face_coefficients(CellView solid_fraction, CellView drag_coefficient,
                                              CellVecView drag_source) {
   const GasGrid g = params_.grid;
+  const auto eps = eps_;
   for (int d = 0; d < 3; ++d) {
     const auto solid = solid_face_[d];
     const auto drag = drag_face_[d];
@@ -139,7 +141,7 @@ void GasSolver<ExecSpace>::face_coefficients(CellView solid_fraction, CellView d
               int faces[2];
               const double share = 1.0 / g.coupling_faces(d, positions[t], faces);
               s += share * solid_fraction(cells[t]);
-              b += share * drag_coefficient(cells[t]);
+              b += share * gas_detail::face_to_cell_velocity_factor(g, eps, d, c, cells[t]) * drag_coefficient(cells[t]);
               src += share * drag_source(cells[t], d);
               w += share;
             }

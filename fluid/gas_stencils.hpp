@@ -57,6 +57,18 @@ KOKKOS_INLINE_FUNCTION double face_porosity(const GasGrid& g, const V& eps, int 
   return 0.5 * (eps(g.cell(below[0], below[1], below[2])) + eps(g.cell(c[0], c[1], c[2])));
 }
 
+// The factor eps_f / eps_c that turns the interstitial velocity of the d-face f beside cell c into
+// that cell's interstitial velocity: a cell reads u_c = mean over its coupling faces of
+// eps_f u_f / eps_c (the mean superficial flux over its own porosity), so a uniform flow through a
+// porosity step gives each cell exactly U / eps_c, and the gas takes the drag back on each face
+// with the same factor (the adjoint, so the momentum exchange stays exact).
+template <class V>
+KOKKOS_INLINE_FUNCTION double face_to_cell_velocity_factor(const GasGrid& g, const V& eps, int d, const int f[3],
+                                                            int cell) {
+  const double e = eps(cell);
+  return e > 0 ? face_porosity(g, eps, d, f) / e : 1.0;
+}
+
 // The continuity flux eps u through the e-face at f (porosity `eps` of the time it belongs to).
 template <class E, class V>
 KOKKOS_INLINE_FUNCTION double continuity_flux(const GasGrid& g, const E& eps, const V& ue, int e, const int f[3]) {

@@ -8,6 +8,7 @@
 #include "core/backends.hpp"
 #include "core/quaternion.hpp"
 #include "fluid/drag_laws.hpp"
+#include "fluid/gas_stencils.hpp"
 #include "kernels/csr_sort.hpp"
 #include "kernels/deterministic_sum.hpp"
 
@@ -217,13 +218,17 @@ void ParticleGasCoupling<ExecSpace>::gather_to_cells(Kokkos::View<double* [4], m
 }
 
 // Cell-centre gas velocity and pressure gradient: per axis, the mean over the cell's interior
-// faces (the faces that carry a momentum equation).
+// faces (the faces that carry a momentum equation), the velocity as the faces' superficial flux
+// over the cell's own porosity (face_to_cell_velocity_factor): with the plain mean of the face
+// velocities a bed's top cell, whose upper face is half in the freeboard, read about 3/4 of its
+// slip, and so did any cell beside a porosity step.
 template <class ExecSpace>
 void ParticleGasCoupling<ExecSpace>::cell_centre_values(const GasSolver<ExecSpace>& gas) {
   const GasGrid g = grid_;
   const auto ux = gas.face_velocity(0), uy = gas.face_velocity(1), uz = gas.face_velocity(2);
   const auto gx = gas.face_pressure_gradient(0), gy = gas.face_pressure_gradient(1),
              gz = gas.face_pressure_gradient(2);
+  const auto eps = gas.porosity();
   const auto velocity = cell_velocity_;
   const auto gradient = cell_gradient_;
   Kokkos::parallel_for(
@@ -240,7 +245,7 @@ void ParticleGasCoupling<ExecSpace>::cell_centre_values(const GasSolver<ExecSpac
             int f[3] = {ijk[0], ijk[1], ijk[2]};
             f[d] = faces[t];
             const int index = g.face(d, f[0], f[1], f[2]);
-            su += u(index);
+            su += gas_detail::face_to_cell_velocity_factor(g, eps, d, f, c) * u(index);
             sg += gr(index);
           }
           velocity(c, d) = count > 0 ? su / count : 0.0;

@@ -249,10 +249,52 @@ TEST(GasCoupling, BedOnTheDistributorHasAUniformGradientDownToIt) {
   const double e = 1 - 27 * shapes[0].volume / p.grid.cell_volume();
   const double ergun = 150 * p.viscosity * (1 - e) * (1 - e) * U / (e * e * e * d * d) +
                        1.75 * p.density * (1 - e) * U * U / (e * e * e * d);
-  // The top layer reads its cell's velocity as the mean of its faces, the upper one already in
-  // the freeboard (U instead of U / eps): 1 layer in 12 at about 3/4 of its slip puts the whole
-  // bed 2-3 % below Ergun at this resolution.
-  EXPECT_NEAR(drop / (ergun * layers * cell), 0.975, 0.015);
+  // Ergun over the whole bed, top cell included: with the cells reading their velocity as the
+  // faces' flux over their own porosity the top cell sees its full slip (the plain mean of the face
+  // velocities, one of them in the freeboard, gave it about 3/4 and the bed 0.975 of Ergun).
+  EXPECT_NEAR(drop / (ergun * layers * cell), 1.0, 0.02);
+}
+
+// Uniform flow up through porosity steps (a dense lattice, a looser one, the freeboard): every
+// cell reads the interstitial velocity U / eps_c of its own porosity, the bed's top cell and the
+// cells beside each step included, as continuity says.
+TEST(GasCoupling, CellsReadTheInterstitialVelocityOfTheirOwnPorosity) {
+  const double d = 1e-3, cell = 3 * d, U = 0.2;
+  GasParameters p = column(3, 1, 10, cell, cell);
+  p.superficial_velocity = U;
+  p.dt = 1e-4;
+  p.gravity = {0, 0, -9.81};
+  std::vector<PlacedParticle> placed;
+  for (int k = 0; k < 6; ++k) {
+    const int m = k < 4 ? 3 : 2;  // 27 spheres per cell below, 8 above
+    for (int i = 0; i < p.grid.nx; ++i)
+      for (int a = 0; a < m; ++a)
+        for (int b = 0; b < m; ++b)
+          for (int c = 0; c < m; ++c) {
+            PlacedParticle q;
+            q.position = {(i + (a + 0.5) / m) * cell, (b + 0.5) / m * cell, (k + (c + 0.5) / m) * cell};
+            placed.push_back(q);
+          }
+  }
+  const std::vector<Shape> shapes{fluidize::make_spheroid(d, 1.0, 1349.5)};
+  FixedParticlesInGas bed(p, DragLaw::ergun_wen_yu, shapes, placed);
+  for (int s = 0; s < 300; ++s) bed.step();
+  auto eps = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.gas.porosity());
+  auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.coupling.cell_velocity());
+  ASSERT_LT(eps(p.grid.cell(0, 0, 3)), eps(p.grid.cell(0, 0, 4)) - 0.1) << "the lattice has a porosity step";
+  // Across a layer the mean superficial flux is U to round-off (continuity); single cells differ
+
+  for (int k = 0; k < p.grid.nz; ++k) {
+    double flux = 0;
+    for (int i = 0; i < p.grid.nx; ++i) {
+      const int c = p.grid.cell(i, 0, k);
+      flux += u(c, 2) * eps(c) / p.grid.nx;
+      if (k >= 6) continue;
+      EXPECT_NEAR(u(c, 2) * eps(c) / U, 1.0, 2e-2) << "cell " << i << ", " << k << " eps " << eps(c);
+      EXPECT_NEAR(u(c, 0) / U, 0.0, 2e-2) << "cell " << i << ", " << k;
+    }
+    EXPECT_NEAR(flux / U, 1.0, 1e-9) << "layer " << k << " eps " << eps(p.grid.cell(0, 0, k));
+  }
 }
 
 TEST(GasCoupling, FrozenPackedBedFollowsItsDragLawAndErgun) {
