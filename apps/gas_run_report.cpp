@@ -191,6 +191,10 @@ JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDem
           .set("pressure_drop_over_bed_weight", buoyant_weight > 0 ? a.pressure_drop * area / buoyant_weight : 0.0)
           .set("bed_height_m", a.bed_height).set("bed_porosity", a.bed_porosity);
       set_momentum_balance(level, a, weight);
+      // The gas force less buoyancy: what the dynamic pressure drop should carry.
+      const double dynamic_gas_force = a.gas_force_z - (weight - buoyant_weight);
+      if (dynamic_gas_force != 0)
+        level.set("pressure_drop_over_gas_force", a.pressure_drop * area / dynamic_gas_force);
       if (ergun_d > 0) {
         const double ergun =
             ergun_pressure_drop(U, a.bed_porosity, a.bed_height, ergun_d, c.gas.density, c.gas.viscosity);

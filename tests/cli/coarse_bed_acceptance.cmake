@@ -3,7 +3,8 @@
 # and checks summary.json gas.sweep: below U_mf the fixed bed's dynamic pressure drop follows the
 # drag law's own fixed-bed curve (for ergun_wen_yu: Ergun) at the bed's height and mean porosity
 # (LAW_LO..LAW_HI) and the gas carries well under the bed's weight; above U_mf the time-averaged
-# pressure drop carries the buoyant weight (WEIGHT_LO..WEIGHT_HI).
+# pressure drop carries the buoyant weight (WEIGHT_LO..WEIGHT_HI) less what the floor and side walls
+# carry, with the particles' momentum balance closed at every level.
 # cmake -DFLUIDIZE=exe -DCASE=file -DWORK=dir -DWEIGHT_LO=.. -DWEIGHT_HI=.. -DLAW_LO=.. -DLAW_HI=.. -P coarse_bed_acceptance.cmake
 file(REMOVE_RECURSE "${WORK}")
 execute_process(COMMAND "${CMAKE_COMMAND}" -E env OMP_PROC_BIND=false "${FLUIDIZE}" run "${CASE}" -o "${WORK}" -q
@@ -39,8 +40,27 @@ foreach(level 0 1)
 endforeach()
 level_value(U 2 superficial_velocity_m_s)
 level_value(weight 2 pressure_drop_over_bed_weight)
-string(APPEND report "U = ${U} m/s: dp/W = ${weight}\n")
+level_value(gas 2 gas_force_over_weight)
+level_value(floor 2 floor_force_over_weight)
+level_value(side 2 side_wall_force_over_weight)
+level_value(rate 2 momentum_rate_over_weight)
+level_value(residual 2 momentum_balance_residual_over_weight)
+string(APPEND report "U = ${U} m/s: dp/W = ${weight}; of the weight the gas carries ${gas}, the floor ${floor}, "
+                     "the side walls ${side}, momentum rate ${rate}, residual ${residual}\n")
 if(weight LESS ${WEIGHT_LO} OR weight GREATER ${WEIGHT_HI})
   message(FATAL_ERROR "bubbling bed at U = ${U} m/s: pressure drop / buoyant weight = ${weight}, outside [${WEIGHT_LO}, ${WEIGHT_HI}]\n${report}")
 endif()
+# The bed's vertical momentum balance closes (gas + floor + side walls - weight = momentum rate)
+# and the pressure drop is the gas's share of it: what the pressure drop misses of the weight is
+# carried by the floor and the walls, not lost in the coupling.
+foreach(level 0 1 2)
+  level_value(r ${level} momentum_balance_residual_over_weight)
+  level_value(g ${level} pressure_drop_over_gas_force)
+  if(r GREATER 0.01 OR r LESS -0.01)
+    message(FATAL_ERROR "level ${level}: the particles' momentum balance leaves ${r} of the weight unexplained\n${report}")
+  endif()
+  if(g GREATER 1.01 OR g LESS 0.99)
+    message(FATAL_ERROR "level ${level}: pressure drop x area / gas force on the particles = ${g}, not 1\n${report}")
+  endif()
+endforeach()
 message(STATUS "coarse bed acceptance passed:\n${report}")
