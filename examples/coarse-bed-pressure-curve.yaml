@@ -4,10 +4,14 @@
 # U = 0.1 and 0.2 m/s (below U_mf, about 0.36 m/s by Ergun at the bed's porosity: the fixed bed,
 # whose pressure drop follows Ergun's curve) and 0.8 m/s (a slugging bed whose time-averaged
 # dynamic pressure drop carries the bed's buoyant weight). summary.json gas.sweep holds each
-# level's mean over the second half of its hold. Measured 2026-12-15 (1 thread): 0.910 and
-# 0.909 of Ergun at the bed's mean porosity 0.409 (dp/W 0.18, 0.40), and 0.955 of the buoyant
-# weight at 0.8 m/s (quarter means 0.93-0.97). With hoelzer_sommerfeld the fixed bed gives
-# 0.66-0.68 of Ergun, as the frozen-bed test. About 20 minutes on 2 cores.
+# level's mean over the second half of its hold, with the particles' vertical momentum balance.
+# Measured 2026-12-15 (1 thread): 0.928 and 0.929 of Ergun at the bed's mean porosity 0.409
+# (dp/W 0.185, 0.41; the floor carries the rest), and 0.961 of the buoyant weight at 0.8 m/s
+# (quarter means 0.95-0.965), where the gas carries 0.965 of the weight, the floor 0.028 (particles
+# lying on the distributor under the bubbles and dense regions) and the side walls 0.006, the
+# balance closing to 1e-4 and drop x area = gas force to 0.5 %. At 0.6, 1.0 and 1.2 m/s the floor's
+# share is 2.5-4 % alike. With hoelzer_sommerfeld the fixed bed gives 0.66-0.68 of Ergun, as the
+# frozen-bed test. About 20 minutes on 2 cores.
 name: coarse-bed-pressure-curve
 seed: 3
 

@@ -108,18 +108,20 @@ void GasSolver<ExecSpace>::initialize(CellView porosity) {
   have_previous_ = false;
 }
 
-// B, S and s on the interior faces: each cell's value shared among its coupling faces along d,
-// the adjoint of the particles reading a cell's velocity as the mean over those faces of
-// eps_f u_f / eps_c (B takes the factor eps_f / eps_c too, S and s do not). A cell
-// beside a boundary has one coupling face, which takes its whole share: that face's momentum
-// control volume reaches to the boundary (volume factor w = sum of shares, 1.5 there, 1 inside),
-// so the per-volume coefficients are the shares' weighted means (a true solid fraction) and the
-// force the face receives, w dV (B u - S), is still exactly what the particles got.
+// B, S and s on the interior faces, the adjoint of the particles' reading
+// (gas_detail::cell_velocity_stencil): a cell's B goes to each of its interior faces with 1/count of
+// its stencil times eps_f / eps_c, and the part of the drag on the known faces' flux, B U / eps_c
+// / count, is moved into S. S and s are shared among the cell's interior faces. A cell beside a
+// boundary has one interior face along that axis, which takes its whole share of S and s: that
+// face's momentum control volume reaches to the boundary (volume factor w = sum of the shares, 1.5
+// there, 1 inside), so the per-volume coefficients are the shares' weighted means (a true solid
+// fraction) and the force the face receives, w dV (B u - S), sums to exactly what the particles got.
 template <class ExecSpace>
 void GasSolver<ExecSpace>::face_coefficients(CellView solid_fraction, CellView drag_coefficient,
                                              CellVecView drag_source) {
   const GasGrid g = params_.grid;
   const auto eps = eps_;
+  const double U = params_.superficial_velocity;
   for (int d = 0; d < 3; ++d) {
     const auto solid = solid_face_[d];
     const auto drag = drag_face_[d];
@@ -135,14 +137,18 @@ void GasSolver<ExecSpace>::face_coefficients(CellView solid_fraction, CellView d
             int below[3] = {c[0], c[1], c[2]};
             below[d] = g.cell_below_face(d, c[d]);
             const int cells[2] = {g.cell(below[0], below[1], below[2]), g.cell(c[0], c[1], c[2])};
-            const int positions[2] = {below[d], c[d]};
+            const int* coords[2] = {below, c};
             const int count = cells[0] == cells[1] ? 1 : 2;
             for (int t = 0; t < count; ++t) {
-              int faces[2];
-              const double share = 1.0 / g.coupling_faces(d, positions[t], faces);
-              s += share * solid_fraction(cells[t]);
-              b += share * gas_detail::face_to_cell_velocity_factor(g, eps, d, c, cells[t]) * drag_coefficient(cells[t]);
-              src += share * drag_source(cells[t], d);
+              const int cell = cells[t];
+              const gas_detail::CellVelocityStencil st = gas_detail::cell_velocity_stencil(g, eps, d, coords[t], U);
+              const double share = 1.0 / st.interior;  // of S and s
+              const double reading = 1.0 / st.count;
+              for (int k = 0; k < st.interior; ++k)
+                if (st.position[k] == c[d]) b += reading * st.factor[k] * drag_coefficient(cell);
+              const double known = eps(cell) > 0 ? st.known_flux / eps(cell) : 0.0;
+              s += share * solid_fraction(cell);
+              src += share * (drag_source(cell, d) - reading * drag_coefficient(cell) * known);
               w += share;
             }
           }

@@ -57,16 +57,45 @@ KOKKOS_INLINE_FUNCTION double face_porosity(const GasGrid& g, const V& eps, int 
   return 0.5 * (eps(g.cell(below[0], below[1], below[2])) + eps(g.cell(c[0], c[1], c[2])));
 }
 
-// The factor eps_f / eps_c that turns the interstitial velocity of the d-face f beside cell c into
-// that cell's interstitial velocity: a cell reads u_c = mean over its coupling faces of
-// eps_f u_f / eps_c (the mean superficial flux over its own porosity), so a uniform flow through a
-// porosity step gives each cell exactly U / eps_c, and the gas takes the drag back on each face
-// with the same factor (the adjoint, so the momentum exchange stays exact).
+// How cell c reads its interstitial velocity along d: the mean over its d-faces of the
+// superficial flux eps_f u_f, over its own porosity eps_c, so that a uniform flow through a
+// porosity step gives each cell exactly U / eps_c. Faces whose velocity is an unknown of the gas's
+// momentum equation (interior) enter with eps_f / eps_c; the distributor's flux U and a wall's 0
+// are known and enter as `known_flux`; the open top is left out (its velocity follows from
+// continuity after the step). The gas takes the particles' drag back through the same stencil
+// (GasSolver::face_coefficients), so the exchange stays exact.
+struct CellVelocityStencil {
+  int count = 0;          // faces in the mean
+  int interior = 0;       // of them, interior faces: positions along d and their eps_f / eps_c
+  int position[2] = {0, 0};
+  double factor[2] = {0, 0};
+  double known_flux = 0;  // sum of eps_f u_f over the known faces [m/s]
+};
+
 template <class V>
-KOKKOS_INLINE_FUNCTION double face_to_cell_velocity_factor(const GasGrid& g, const V& eps, int d, const int f[3],
-                                                            int cell) {
+KOKKOS_INLINE_FUNCTION CellVelocityStencil cell_velocity_stencil(const GasGrid& g, const V& eps, int d,
+                                                                 const int c[3], double superficial_velocity) {
+  CellVelocityStencil st;
+  const int lower = c[d], upper = g.face_above_cell(d, c[d]);
+  const int faces = upper == lower ? 1 : 2;
+  const int cell = g.cell(c[0], c[1], c[2]);
   const double e = eps(cell);
-  return e > 0 ? face_porosity(g, eps, d, f) / e : 1.0;
+  for (int t = 0; t < faces; ++t) {
+    const int m = t == 0 ? lower : upper;
+    const FaceKind kind = g.face_kind(d, m);
+    if (kind == FaceKind::outflow) continue;
+    ++st.count;
+    if (kind == FaceKind::inflow) {
+      st.known_flux += superficial_velocity;
+    } else if (kind == FaceKind::interior) {
+      int f[3] = {c[0], c[1], c[2]};
+      f[d] = m;
+      st.position[st.interior] = m;
+      st.factor[st.interior] = e > 0 ? face_porosity(g, eps, d, f) / e : 1.0;
+      ++st.interior;
+    }
+  }
+  return st;
 }
 
 // The continuity flux eps u through the e-face at f (porosity `eps` of the time it belongs to).

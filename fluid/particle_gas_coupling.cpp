@@ -217,11 +217,11 @@ void ParticleGasCoupling<ExecSpace>::gather_to_cells(Kokkos::View<double* [4], m
       });
 }
 
-// Cell-centre gas velocity and pressure gradient: per axis, the mean over the cell's interior
-// faces (the faces that carry a momentum equation), the velocity as the faces' superficial flux
-// over the cell's own porosity (face_to_cell_velocity_factor): with the plain mean of the face
-// velocities a bed's top cell, whose upper face is half in the freeboard, read about 3/4 of its
-// slip, and so did any cell beside a porosity step.
+// Cell-centre gas velocity and pressure gradient per axis: the velocity through
+// gas_detail::cell_velocity_stencil (the faces' superficial flux over the cell's porosity, the
+// distributor's and walls' known values included: with the plain mean of the interior faces'
+// velocities a bed's top cell read about 3/4 of its slip and the bottom cell only the flux that
+// had not yet turned sideways), the pressure gradient as the plain mean over the interior faces.
 template <class ExecSpace>
 void ParticleGasCoupling<ExecSpace>::cell_centre_values(const GasSolver<ExecSpace>& gas) {
   const GasGrid g = grid_;
@@ -229,6 +229,7 @@ void ParticleGasCoupling<ExecSpace>::cell_centre_values(const GasSolver<ExecSpac
   const auto gx = gas.face_pressure_gradient(0), gy = gas.face_pressure_gradient(1),
              gz = gas.face_pressure_gradient(2);
   const auto eps = gas.porosity();
+  const double U = gas.parameters().superficial_velocity;
   const auto velocity = cell_velocity_;
   const auto gradient = cell_gradient_;
   Kokkos::parallel_for(
@@ -238,18 +239,17 @@ void ParticleGasCoupling<ExecSpace>::cell_centre_values(const GasSolver<ExecSpac
         for (int d = 0; d < 3; ++d) {
           const auto& u = d == 0 ? ux : (d == 1 ? uy : uz);
           const auto& gr = d == 0 ? gx : (d == 1 ? gy : gz);
-          int faces[2];
-          const int count = g.coupling_faces(d, ijk[d], faces);
-          double su = 0, sg = 0;
-          for (int t = 0; t < count; ++t) {
+          const gas_detail::CellVelocityStencil st = gas_detail::cell_velocity_stencil(g, eps, d, ijk, U);
+          double su = eps(c) > 0 ? st.known_flux / eps(c) : 0.0, sg = 0;
+          for (int t = 0; t < st.interior; ++t) {
             int f[3] = {ijk[0], ijk[1], ijk[2]};
-            f[d] = faces[t];
+            f[d] = st.position[t];
             const int index = g.face(d, f[0], f[1], f[2]);
-            su += gas_detail::face_to_cell_velocity_factor(g, eps, d, f, c) * u(index);
+            su += st.factor[t] * u(index);
             sg += gr(index);
           }
-          velocity(c, d) = count > 0 ? su / count : 0.0;
-          gradient(c, d) = count > 0 ? sg / count : 0.0;
+          velocity(c, d) = st.count > 0 ? su / st.count : 0.0;
+          gradient(c, d) = st.interior > 0 ? sg / st.interior : 0.0;
         }
       });
 }

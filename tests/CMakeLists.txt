@@ -115,7 +115,7 @@ if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "openmp")
            COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize>
                    -DCASE=${PROJECT_SOURCE_DIR}/examples/coarse-bed-pressure-curve.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/acceptance_coarse_bed
-                   -DWEIGHT_LO=0.92 -DWEIGHT_HI=1.03 -DLAW_LO=0.85 -DLAW_HI=1.0
+                   -DWEIGHT_LO=0.93 -DWEIGHT_HI=1.03 -DLAW_LO=0.88 -DLAW_HI=1.0
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/coarse_bed_acceptance.cmake")
   set_tests_properties(acceptance_coarse_bed_pressure_curve PROPERTIES PROCESSORS 2 TIMEOUT 2700 LABELS acceptance)
 endif()
