@@ -9,8 +9,8 @@
 # (dp/W 0.185, 0.41; the floor carries the rest), and 0.961 of the buoyant weight at 0.8 m/s
 # (quarter means 0.95-0.965), where the gas carries 0.965 of the weight, the floor 0.028 (particles
 # lying on the distributor under the bubbles and dense regions) and the side walls 0.006, the
-# balance closing to 1e-4 and drop x area = gas force to 0.5 %. At 0.6, 1.0 and 1.2 m/s the floor's
-# share is 2.5-4 % alike. With hoelzer_sommerfeld the fixed bed gives 0.66-0.68 of Ergun, as the
+# balance closing to 1e-4 and drop x area = gas force to 0.5 %. At 0.6 and 1.0 m/s (held 1.2 s):
+# 0.969 and 0.975 of the weight, the floor carrying 0.024 at both. With hoelzer_sommerfeld the fixed bed gives 0.66-0.68 of Ergun, as the
 # frozen-bed test. About 20 minutes on 2 cores.
 name: coarse-bed-pressure-curve
 seed: 3
