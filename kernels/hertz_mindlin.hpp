@@ -96,7 +96,7 @@ struct HertzMindlin {
 
   // history projected onto the plane normal to n and rescaled to its old length: the tangent
   // plane turns with the contact between steps, the stored elastic energy should not change.
-  KOKKOS_INLINE_FUNCTION static Vec3 in_tangent_plane(Vec3 history, Vec3 n) {
+  KOKKOS_FORCEINLINE_FUNCTION static Vec3 in_tangent_plane(Vec3 history, Vec3 n) {
     const Vec3 projected = history - dot(history, n) * n;
     const double p = norm(projected);
     if (!(p > 0)) return Vec3{};  // history along n (or zero): no tangent direction survives
@@ -108,7 +108,7 @@ struct HertzMindlin {
   // step for a particle at rest, so an explicit integrator chatters; below phi0 of relative rotation
   // per step the torque is viscous and vanishes with w_rel. Above ~10 phi0 it is within 0.5 % of
   // the unit vector. Written with dt in the numerator so dt = 0 needs no division.
-  KOKKOS_INLINE_FUNCTION Vec3 rolling_direction(Vec3 w_rel, double dt) const {
+  KOKKOS_FORCEINLINE_FUNCTION Vec3 rolling_direction(Vec3 w_rel, double dt) const {
     const Vec3 turn = dt * w_rel;
     const double scale = kx::sqrt(norm2(turn) + rolling_rest_angle * rolling_rest_angle);
     if (!(scale > 0)) return Vec3{};
