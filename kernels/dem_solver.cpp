@@ -65,7 +65,7 @@ struct PairRecord {
   Kokkos::View<int*, MemorySpace> touching;
 
   // A pair not in contact: no force or torque, no tangential history, a cold GP start.
-  KOKKOS_INLINE_FUNCTION void separated(int p) const {
+  KOKKOS_FORCEINLINE_FUNCTION void separated(int p) const {
     store3(tangential, p, Vec3{});
     warm(p, 0) = warm(p, 1) = -1;
     touching(p) = 0;
@@ -478,8 +478,6 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
   auto shape_A = shape_A_;
   auto shape_Q = shape_Q_;
   auto omega = angular_velocity_;
-  auto q = particles_.quaternion;
-  const bool frames_stored = !closed_form_spheres_;
   auto external = external_force_;
   // Wall cohesion: the sphere-plane van der Waals law for every particle within h_max of a wall,
   // touching or not; it has no history, so it adds nothing to a checkpoint.
@@ -508,6 +506,7 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
 
         const Vec3 c = load3(x, i);
         const Vec3 wi = load3(omega, i);
+        const bool is_sphere = s.semi_axes.x == s.semi_axes.y && s.semi_axes.y == s.semi_axes.z;
         int touching_walls = 0;
         double worst = 0;
         double floor_z = 0, walls_z = 0;
@@ -516,10 +515,12 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
           const Vec3 history{wall_history(i, w, 0), wall_history(i, w, 1), wall_history(i, w, 2)};
           Vec3 updated{};
           if (walls.active[w] && dot(c - walls.point[w], walls.normal[w]) < s.bounding_radius + wall_range) {
-            const EllipsoidFrame frame = frames_stored
-                                             ? EllipsoidFrame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)}
-                                             : ellipsoid_frame(load_quat(q, i), s.semi_axes);
-            const WallContact wc = detect_wall_contact(c, frame, walls.point[w], walls.normal[w]);
+            // A sphere needs no frame at a wall (closed-form systems store none), in any system,
+            // so a sphere moves alike with or without spheroids beside it.
+            const WallContact wc =
+                is_sphere ? sphere_wall_contact(c, s.semi_axes.x, walls.point[w], walls.normal[w])
+                          : detect_wall_contact(c, EllipsoidFrame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)},
+                                                walls.point[w], walls.normal[w]);
             if (wc.touching) {
               const Vec3 v_rel = -(load3(v, i) + cross(wi, wc.point));
               const ContactResponse r =

@@ -28,4 +28,17 @@ KOKKOS_INLINE_FUNCTION WallContact detect_wall_contact(Vec3 centre, const Ellips
   return c;
 }
 
+// The same for a sphere of radius R, in closed form: no frame to build, the deepest point R
+// along the normal and R* = R (what detect_wall_contact gives a sphere, up to round-off).
+KOKKOS_INLINE_FUNCTION WallContact sphere_wall_contact(Vec3 centre, double radius, Vec3 plane_point,
+                                                       Vec3 wall_normal) {
+  WallContact c;
+  c.normal = -wall_normal;
+  c.overlap = radius - dot(wall_normal, centre - plane_point);
+  c.touching = c.overlap > 0;
+  c.point = radius * c.normal;
+  c.radius = radius;
+  return c;
+}
+
 }  // namespace fluidize

@@ -30,6 +30,12 @@ struct WallInput {
   Vec3 plane_point, wall_normal;
 };
 
+struct SphereWallContact {
+  KOKKOS_INLINE_FUNCTION WallContact operator()(const WallInput& w) const {
+    return fluidize::sphere_wall_contact(w.centre, w.semi.x, w.plane_point, w.wall_normal);
+  }
+};
+
 struct DetectWallContact {
   KOKKOS_INLINE_FUNCTION WallContact operator()(const WallInput& w) const {
     return fluidize::detect_wall_contact(w.centre, fluidize::ellipsoid_frame(w.q, w.semi), w.plane_point, w.wall_normal);
@@ -81,8 +87,12 @@ TEST(WallContact, SphereOnPlane) {
       heights.push_back(h);
     }
   const auto got = detect_on_device(inputs);
-  for (size_t k = 0; k < inputs.size(); ++k)
+  // The closed-form kernel (all-sphere systems) gives the same contact without a frame.
+  const auto closed_form = map_on_device<WallContact>(inputs, SphereWallContact{});
+  for (size_t k = 0; k < inputs.size(); ++k) {
     expect_wall_contact(got[k], walls()[k / 3], R - heights[k], R, R, R, "sphere");
+    expect_wall_contact(closed_form[k], walls()[k / 3], R - heights[k], R, R, R, "sphere, closed form");
+  }
 }
 
 TEST(WallContact, SpheroidStandingOnPoleAndLyingOnSide) {
