@@ -5,12 +5,14 @@
 # whose pressure drop follows Ergun's curve) and 0.8 m/s (a slugging bed whose time-averaged
 # dynamic pressure drop carries the bed's buoyant weight). summary.json gas.sweep holds each
 # level's mean over the second half of its hold, with the particles' vertical momentum balance.
-# Measured 2026-12-15 (1 thread): 0.928 and 0.929 of Ergun at the bed's mean porosity 0.409
-# (dp/W 0.185, 0.41; the floor carries the rest), and 0.961 of the buoyant weight at 0.8 m/s
-# (quarter means 0.95-0.965), where the gas carries 0.965 of the weight, the floor 0.028 (particles
-# lying on the distributor under the bubbles and dense regions) and the side walls 0.006, the
-# balance closing to 1e-4 and drop x area = gas force to 0.5 %. At 0.6 and 1.0 m/s (held 1.2 s):
-# 0.969 and 0.975 of the weight, the floor carrying 0.024 at both. With hoelzer_sommerfeld the fixed bed gives 0.66-0.68 of Ergun, as the
+# Measured 2026-12-15 (the CI test, 2 threads; 1 thread gives the same bits): 0.923 and 0.924 of
+# Ergun at the bed's mean porosity 0.409 (dp/W 0.185, 0.41; the floor carries the rest), and
+# 0.966 of the buoyant weight at 0.8 m/s, where the gas carries 0.970 of the weight, the floor
+# 0.023 (particles lying on the distributor under the bubbles and dense regions) and the side
+# walls 0.002, the balance closing to 1e-4 and drop x area = gas force to 0.5 %. Other runs of
+# the same bed (earlier commits, different trajectories): 0.955-0.975 at 0.6, 0.8, 1.0 and
+# 1.2 m/s, the floor carrying 0.023-0.03 in each. With hoelzer_sommerfeld the fixed bed gives
+# 0.66-0.68 of Ergun, as the
 # frozen-bed test. About 20 minutes on 2 cores.
 name: coarse-bed-pressure-curve
 seed: 3
