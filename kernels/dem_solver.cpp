@@ -506,7 +506,7 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
 
         const Vec3 c = load3(x, i);
         const Vec3 wi = load3(omega, i);
-        const bool is_sphere = s.semi_axes.x == s.semi_axes.y && s.semi_axes.y == s.semi_axes.z;
+        const bool sphere = is_sphere(s);
         int touching_walls = 0;
         double worst = 0;
         double floor_z = 0, walls_z = 0;
@@ -518,7 +518,7 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
             // A sphere needs no frame at a wall (closed-form systems store none), in any system,
             // so a sphere moves alike with or without spheroids beside it.
             const WallContact wc =
-                is_sphere ? sphere_wall_contact(c, s.semi_axes.x, walls.point[w], walls.normal[w])
+                sphere ? sphere_wall_contact(c, s.semi_axes.x, walls.point[w], walls.normal[w])
                           : detect_wall_contact(c, EllipsoidFrame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)},
                                                 walls.point[w], walls.normal[w]);
             if (wc.touching) {
