@@ -165,21 +165,32 @@ TEST(GasCoupling, ForceOnParticlesIsMinusForceOnGasEachStep) {
 
 // Spheres of d_p on a regular lattice, 27 per cell, none crossing a face: uniform porosity
 // 1 - pi/6 * 27 d^3 / dV. Steady gas through the fixed bed: -dp/dz - rho g = n f_d(eps, U/eps)/eps.
-// A uniform packed bed: 27 particles per cell on a cubic lattice, in cell layers [k_begin, k_end)
-// of a column nx cells wide and one cell thick.
-std::vector<PlacedParticle> lattice_bed(int nx, int k_begin, int k_end, double cell) {
+// A uniform packed bed: per_edge^3 (27 by default) particles per cell on a cubic lattice, in cell
+// layers [k_begin, k_end) of a column nx cells wide and one cell thick.
+std::vector<PlacedParticle> lattice_bed(int nx, int k_begin, int k_end, double cell, int per_edge = 3) {
+  const int m = per_edge;
   std::vector<PlacedParticle> placed;
   for (int k = k_begin; k < k_end; ++k)
     for (int i = 0; i < nx; ++i)
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-          for (int c = 0; c < 3; ++c) {
+      for (int a = 0; a < m; ++a)
+        for (int b = 0; b < m; ++b)
+          for (int c = 0; c < m; ++c) {
             PlacedParticle q;
-            q.position = {(i + (a + 0.5) / 3) * cell, (b + 0.5) / 3 * cell, (k + (c + 0.5) / 3) * cell};
+            q.position = {(i + (a + 0.5) / m) * cell, (b + 0.5) / m * cell, (k + (c + 0.5) / m) * cell};
             q.orientation = Quat{1, 0, 0, 0};
             placed.push_back(q);
           }
   return placed;
+}
+
+// A column nx x nz cells of edge `cell`, one cell thick, with gravity and superficial velocity U:
+// the set-up of the frozen lattice beds.
+GasParameters bed_column(int nx, int nz, double cell, double U) {
+  GasParameters p = column(nx, 1, nz, cell, cell);
+  p.superficial_velocity = U;
+  p.dt = 1e-4;
+  p.gravity = {0, 0, -9.81};
+  return p;
 }
 
 struct FrozenBedResult {
@@ -188,10 +199,7 @@ struct FrozenBedResult {
 
 FrozenBedResult frozen_bed(DragLaw law, double U) {
   const double d = 1e-3, cell = 3 * d;
-  GasParameters p = column(4, 1, 24, cell, cell);
-  p.superficial_velocity = U;
-  p.dt = 1e-4;
-  p.gravity = {0, 0, -9.81};
+  const GasParameters p = bed_column(4, 24, cell, U);
   const std::vector<PlacedParticle> placed = lattice_bed(4, 2, 18, cell);
   const std::vector<Shape> shapes{fluidize::make_spheroid(d, 1.0, 1349.5)};
   FixedParticlesInGas bed(p, law, shapes, placed);
@@ -225,10 +233,7 @@ FrozenBedResult frozen_bed(DragLaw law, double U) {
 // balances the gas force on all particles and Ergun over the whole bed height.
 TEST(GasCoupling, BedOnTheDistributorHasAUniformGradientDownToIt) {
   const double d = 1e-3, cell = 3 * d, U = 0.3;
-  GasParameters p = column(4, 1, 24, cell, cell);
-  p.superficial_velocity = U;
-  p.dt = 1e-4;
-  p.gravity = {0, 0, -9.81};
+  const GasParameters p = bed_column(4, 24, cell, U);
   const int layers = 12;
   const std::vector<PlacedParticle> placed = lattice_bed(4, 0, layers, cell);
   const std::vector<Shape> shapes{fluidize::make_spheroid(d, 1.0, 1349.5)};
@@ -260,22 +265,10 @@ TEST(GasCoupling, BedOnTheDistributorHasAUniformGradientDownToIt) {
 // cells beside each step included, as continuity says.
 TEST(GasCoupling, CellsReadTheInterstitialVelocityOfTheirOwnPorosity) {
   const double d = 1e-3, cell = 3 * d, U = 0.2;
-  GasParameters p = column(3, 1, 10, cell, cell);
-  p.superficial_velocity = U;
-  p.dt = 1e-4;
-  p.gravity = {0, 0, -9.81};
-  std::vector<PlacedParticle> placed;
-  for (int k = 0; k < 6; ++k) {
-    const int m = k < 4 ? 3 : 2;  // 27 spheres per cell below, 8 above
-    for (int i = 0; i < p.grid.nx; ++i)
-      for (int a = 0; a < m; ++a)
-        for (int b = 0; b < m; ++b)
-          for (int c = 0; c < m; ++c) {
-            PlacedParticle q;
-            q.position = {(i + (a + 0.5) / m) * cell, (b + 0.5) / m * cell, (k + (c + 0.5) / m) * cell};
-            placed.push_back(q);
-          }
-  }
+  const GasParameters p = bed_column(3, 10, cell, U);
+  std::vector<PlacedParticle> placed = lattice_bed(p.grid.nx, 0, 4, cell);  // 27 spheres per cell
+  const std::vector<PlacedParticle> looser = lattice_bed(p.grid.nx, 4, 6, cell, 2);  // 8 per cell
+  placed.insert(placed.end(), looser.begin(), looser.end());
   const std::vector<Shape> shapes{fluidize::make_spheroid(d, 1.0, 1349.5)};
   FixedParticlesInGas bed(p, DragLaw::ergun_wen_yu, shapes, placed);
   for (int s = 0; s < 300; ++s) bed.step();
