@@ -21,7 +21,11 @@ function(fluidize_add_test name)
     set(env "FLUIDIZE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
     if(backend STREQUAL "SERIAL")
       add_test(NAME ${target} COMMAND ${target})
-      set_tests_properties(${target} PROPERTIES LABELS serial ENVIRONMENT "${env}")
+      # Kokkos initialises OpenMP in this binary too (the host space of a build with both):
+      # without one passive thread its idle pool spins against the other ctest jobs, which made
+      # a 2 s test take 900 s on a loaded 2-core CI machine.
+      set_tests_properties(${target} PROPERTIES LABELS serial PROCESSORS 1
+        ENVIRONMENT "${env};OMP_NUM_THREADS=1;OMP_PROC_BIND=false;OMP_WAIT_POLICY=PASSIVE")
     elseif(backend STREQUAL "OPENMP")
       foreach(threads 1 2)
         add_test(NAME ${target}_${threads}t COMMAND ${target} --kokkos-threads=${threads})
