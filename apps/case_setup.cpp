@@ -123,6 +123,8 @@ PreparedCase prepare_case(const CaseConfig& c, const std::string& source) {
   p.material = c.material;
   p.gravity = c.gravity;
   p.skin = c.neighbor.skin * d_max;
+  p.contact_normal = c.contact.normal == "minimum_translation" ? ContactNormal::minimum_translation
+                                                               : ContactNormal::geometric_potential;
   p.vdw = cohesion_for(c, pc.shapes, source);
   p.wall_cohesion = c.cohesion.walls;
 

@@ -63,6 +63,11 @@ struct NeighborConfig {
   double skin = 0.1;  // Verlet skin as a fraction of the largest equivalent diameter [-]
 };
 
+// Narrow phase of ellipsoid pairs: how the contact normal and overlap are defined.
+struct ContactConfig {
+  std::string normal = "geometric_potential";  // the seed's GP normal and depth, or minimum_translation
+};
+
 struct GuardConfig {
   double max_overlap_fraction = 0.05;  // largest allowed overlap / d_p before the run stops [-]
 };
@@ -110,6 +115,7 @@ struct CaseConfig {
   TimeConfig time;
   OutputConfig output;
   NeighborConfig neighbor;
+  ContactConfig contact;
   GuardConfig guard;
   CohesionConfig cohesion;
   GasConfig gas;

@@ -549,7 +549,7 @@ GasConfig read_gas(const Section& s, bool present) {
 CaseConfig read_case(const std::string& source, const YAML::Node& root) {
   const Section top(source, "", root,
                     {"name", "seed", "particles", "material", "domain", "gravity", "insertion", "settle",
-                     "time", "output", "neighbor", "guard", "cohesion", "gas"});
+                     "time", "output", "neighbor", "contact", "guard", "cohesion", "gas"});
   CaseConfig c;
   if (auto f = top.get("name")) c.name = f->text();
   if (auto f = top.get("seed")) c.seed = f->unsigned_integer();
@@ -567,6 +567,14 @@ CaseConfig read_case(const std::string& source, const YAML::Node& root) {
   c.output = read_output(top.child(
       "output", {"snapshot_interval", "timeseries_interval", "checkpoint_interval", "progress_interval"}));
   top.child("neighbor", {"skin"}).read("skin", c.neighbor.skin, above_up_to(0, 1));
+  {
+    const Section contact = top.child("contact", {"normal"});
+    if (auto f = contact.get("normal")) {
+      c.contact.normal = f->text();
+      if (c.contact.normal != "minimum_translation" && c.contact.normal != "geometric_potential")
+        contact.fail("normal", "must be minimum_translation or geometric_potential, got '" + c.contact.normal + "'");
+    }
+  }
   top.child("guard", {"max_overlap_fraction"})
       .read("max_overlap_fraction", c.guard.max_overlap_fraction, above_up_to(0, 1));
   c.cohesion =

@@ -364,6 +364,7 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   const VanDerWaals vdw = params_.vdw;
   const bool cohesion = vdw.hamaker > 0 && vdw.h_max > 0;
   const double range = cohesion ? vdw.h_max : 0.0;  // how far apart a pair still interacts
+  const bool exact_normal = params_.contact_normal == ContactNormal::minimum_translation;
   // The reduction counts narrow-phase iteration-cap hits (low 32 bits) and deep overlaps
   // (high bits) in the same pass.
   long long packed_flags = 0;
@@ -402,13 +403,15 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
         // One conditional expression, so the chosen branch builds g in place: a default-built g
         // assigned later was zero-filled once more per pair. Frames are loaded only where used.
         const bool solve = !both_spheres && scaled_axis_gap < 0;
-        const ContactGeometry g =
+        ContactGeometry g =
             both_spheres ? detect_sphere_contact(r, si.semi_axes.x, sj.semi_axes.x)
             : solve      ? detect_contact(r, EllipsoidFrame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)},
                                           EllipsoidFrame{load_symmetric(shape_A, j), load_symmetric(shape_Q, j)},
                                           record.warm(p, 0), record.warm(p, 1))
                          : ContactGeometry{};
         if (solve) flag_sum += (g.hit_iteration_cap ? 1LL : 0LL) + (g.deep_overlap ? (1LL << 32) : 0LL);
+        if (solve && exact_normal && g.touching)
+          refine_to_minimum_translation(g, r, load_symmetric(shape_Q, i), load_symmetric(shape_Q, j));
         const bool in_range = !both_spheres || norm(r) - si.semi_axes.x - sj.semi_axes.x < range || g.touching;
         if (g.touching) {
           record.warm(p, 0) = g.s_i;

@@ -12,6 +12,7 @@
 #include "core/domain.hpp"
 #include "core/material.hpp"
 #include "core/particles.hpp"
+#include "kernels/contact_normal.hpp"
 #include "kernels/hertz_mindlin.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "kernels/step_timers.hpp"
@@ -28,6 +29,7 @@ struct DemParameters {
   Vec3 gravity{0, 0, -9.81};
   double dt = 0;
   double skin = 0;  // Verlet skin [m]
+  ContactNormal contact_normal = ContactNormal::geometric_potential;  // ellipsoid pairs only
   VanDerWaals vdw;  // particle-particle cohesion; hamaker = 0 (default) switches it off
   bool wall_cohesion = true;  // with vdw on, the flat walls attract too (sphere-plane law, no history)
 };

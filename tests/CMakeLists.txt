@@ -11,7 +11,7 @@ fluidize_add_test(test_rigid_rotation SOURCES test_rigid_rotation.cpp LIBS fluid
 fluidize_add_test(test_case_file SOURCES test_case_file.cpp LIBS fluidize_io)
 fluidize_add_test(test_neighbor_list SOURCES test_neighbor_list.cpp LIBS fluidize_kernels)
 fluidize_add_test(test_io SOURCES test_io.cpp LIBS fluidize_io Eigen3::Eigen)
-fluidize_add_test(test_dem_physics SOURCES test_dem_physics.cpp LIBS fluidize_dem)
+fluidize_add_test(test_dem_physics SOURCES test_dem_physics.cpp LIBS fluidize_dem Eigen3::Eigen)
 fluidize_add_test(test_dem_guards SOURCES test_dem_guards.cpp LIBS fluidize_dem)
 fluidize_add_test(test_dem_cohesion SOURCES test_dem_cohesion.cpp LIBS fluidize_dem)
 fluidize_add_test(test_vdw_figures SOURCES test_vdw_figures.cpp ${PROJECT_SOURCE_DIR}/apps/vdw_figures.cpp LIBS fluidize_kernels)

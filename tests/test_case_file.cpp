@@ -105,6 +105,8 @@ output:
   progress_interval: 7
 neighbor:
   skin: 0.25
+contact:
+  normal: minimum_translation
 guard:
   max_overlap_fraction: 0.02
 cohesion:
@@ -158,6 +160,7 @@ cohesion:
   EXPECT_EQ(c.output.checkpoint_interval, 1.5);
   EXPECT_EQ(c.output.progress_interval, 7);
   EXPECT_EQ(c.neighbor.skin, 0.25);
+  EXPECT_EQ(c.contact.normal, "minimum_translation");
   EXPECT_EQ(c.guard.max_overlap_fraction, 0.02);
   EXPECT_EQ(c.cohesion.h_min, 2.0e-9);
   ASSERT_TRUE(c.cohesion.h_max.has_value());
@@ -203,6 +206,7 @@ TEST(CaseFile, DefaultsFillWhatIsNotGiven) {
   EXPECT_EQ(c.output.checkpoint_interval, d.output.checkpoint_interval);
   EXPECT_EQ(c.output.progress_interval, d.output.progress_interval);
   EXPECT_EQ(c.neighbor.skin, d.neighbor.skin);
+  EXPECT_EQ(c.contact.normal, "geometric_potential");
   EXPECT_EQ(c.guard.max_overlap_fraction, d.guard.max_overlap_fraction);
   EXPECT_EQ(c.cohesion.h_min, 1e-9);  // the seed's
   EXPECT_FALSE(c.cohesion.h_max.has_value());
@@ -264,7 +268,7 @@ TEST(CaseFile, UnknownKeysAtEveryLevelSuggestTheClosest) {
   EXPECT_ERROR(
       kMinimal + "source_text: abc\n",
       "case.yaml: source_text: unknown key (known keys: name, seed, particles, material, domain, gravity, "
-      "insertion, settle, time, output, neighbor, guard, cohesion, gas)");
+      "insertion, settle, time, output, neighbor, contact, guard, cohesion, gas)");
   EXPECT_ERROR(kMinimal + "time:\n  dt: 1e-6\n", "case.yaml: time: duplicate key (first given on line 9)");
 }
 
@@ -359,6 +363,10 @@ TEST(CaseFile, OutOfRangeValuesAreNamed) {
   EXPECT_ERROR(kMinimal + "settle:\n  check_interval: -0.01\n",
                "case.yaml: settle.check_interval: must be >= 0, got -0.01");
   EXPECT_ERROR(kMinimal + "neighbor:\n  skin: 0\n", "case.yaml: neighbor.skin: must be > 0 and <= 1, got 0");
+  EXPECT_ERROR(kMinimal + "contact:\n  normal: line_of_centres\n",
+               "case.yaml: contact.normal: must be minimum_translation or geometric_potential, got 'line_of_centres'");
+  EXPECT_ERROR(kMinimal + "contact:\n  normals: geometric_potential\n",
+               "case.yaml: contact.normals: unknown key (did you mean 'normal'?)");
   EXPECT_ERROR(kMinimal + "neighbor:\n  skin: 1.01\n",
                "case.yaml: neighbor.skin: must be > 0 and <= 1, got 1.01");
   EXPECT_ERROR(kMinimal + "guard:\n  max_overlap_fraction: 0\n",

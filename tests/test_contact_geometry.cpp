@@ -11,6 +11,7 @@
 
 #include "core/shape.hpp"
 #include "kernels/contact_geometry.hpp"
+#include "kernels/contact_normal.hpp"
 #include "tests/oracles/oracle_conversions.hpp"
 #include "tests/device_map.hpp"
 #include "tests/geometry_fixtures.hpp"
@@ -45,8 +46,22 @@ struct DetectContact {
   }
 };
 
+// The same, with the normal and overlap refined to the minimum translation.
+struct DetectContactMinimumTranslation {
+  KOKKOS_INLINE_FUNCTION ContactGeometry operator()(const PairInput& p) const {
+    const EllipsoidFrame ei = fluidize::ellipsoid_frame(p.qi, p.semi_i);
+    const EllipsoidFrame ej = fluidize::ellipsoid_frame(p.qj, p.semi_j);
+    ContactGeometry c = fluidize::detect_contact(p.r, ei, ej, p.warm_s, p.warm_s_j);
+    fluidize::refine_to_minimum_translation(c, p.r, ei.Q, ej.Q);
+    return c;
+  }
+};
+
 std::vector<ContactGeometry> detect_on_device(const std::vector<PairInput>& pairs) {
   return map_on_device<ContactGeometry>(pairs, DetectContact{});
+}
+std::vector<ContactGeometry> detect_minimum_translation_on_device(const std::vector<PairInput>& pairs) {
+  return map_on_device<ContactGeometry>(pairs, DetectContactMinimumTranslation{});
 }
 
 // ---- host-side conversions and pair generation ----
@@ -118,24 +133,25 @@ TEST(ContactGeometry, DeepestPointsMatchSurfaceSamplingOracle) {
 }
 
 // ---- (b) normal and overlap against the exact minimum translation ----
-TEST(ContactGeometry, NormalAndOverlapMatchMinimumTranslationOracle) {
+struct Bin {
+  double max_depth, max_angle_deg, max_rel_error;
+};
+// Error bounds in two depth bins (units of d_p): below `small.max_depth`, and up to
+// `large.max_depth`; the oblate pair (alpha 0.25 involved) has its own pair of bins.
+struct Envelope {
+  Bin small, large, small_oblate, large_oblate;
+};
+
+using Detector = std::vector<ContactGeometry> (*)(const std::vector<PairInput>&);
+
+void expect_within_envelope_of_minimum_translation(Detector detect, const Envelope& env, const char* label) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> overlap(0.0002, 0.022);
-  struct Bin {
-    double max_depth, max_angle_deg, max_rel_error;
-  };
-  // Depth bins in units of d_p. These bound GP's own deviation from the exact minimum translation
-  // (PW's normal deviates alike), which grows with depth and asphericity. For alpha = 0.25 it
-  // exceeds the 0.5 deg / 0.7 % and 2 deg / 3 % of the notes: over 1500 pairs it reached
-  // 0.75 deg / 0.73 % below 0.5 % d_p and 3.0 deg / 3.1 % at 1.5-2 % d_p, so that shape gets
-  // its own envelope.
-  const Bin small{0.005, 0.5, 0.007}, large{0.02, 2.0, 0.03};
-  const Bin small_oblate{0.005, 1.0, 0.01}, large_oblate{0.02, 3.5, 0.036};
   for (const PairShape& shape : same_and_mixed_shapes()) {
     const bool oblate = std::min(shape.alpha_i, shape.alpha_j) < 0.3;
     std::vector<PairInput> pairs;
     for (int k = 0; k < 100; ++k) pairs.push_back(random_pair(shape, -overlap(rng), rng));
-    const auto got = detect_on_device(pairs);
+    const auto got = detect(pairs);
     double worst_angle[2] = {0, 0}, worst_rel[2] = {0, 0};
     int count[2] = {0, 0};
     for (size_t k = 0; k < pairs.size(); ++k) {
@@ -145,23 +161,40 @@ TEST(ContactGeometry, NormalAndOverlapMatchMinimumTranslationOracle) {
       const double depth = exact.depth / shape.mean_diameter();
       ASSERT_GT(depth, 0);
       ASSERT_TRUE(got[k].touching) << "pair " << k;
-      if (depth > large.max_depth) continue;
-      const int b = depth < small.max_depth ? 0 : 1;
-      const Bin& bin = b == 0 ? (oblate ? small_oblate : small) : (oblate ? large_oblate : large);
+      if (depth > env.large.max_depth) continue;
+      const int b = depth < env.small.max_depth ? 0 : 1;
+      const Bin& bin = b == 0 ? (oblate ? env.small_oblate : env.small) : (oblate ? env.large_oblate : env.large);
       const double angle = angle_deg(got[k].normal, from_eigen(exact.normal));
       const double rel = std::abs(got[k].overlap - exact.depth) / exact.depth;
-      EXPECT_LT(angle, bin.max_angle_deg) << "alpha " << shape.alpha_i << " pair " << k << " depth/d_p " << depth;
-      EXPECT_LT(rel, bin.max_rel_error) << "alpha " << shape.alpha_i << " pair " << k << " depth/d_p " << depth;
+      EXPECT_LT(angle, bin.max_angle_deg) << label << " alpha " << shape.alpha_i << " pair " << k << " depth/d_p " << depth;
+      EXPECT_LT(rel, bin.max_rel_error) << label << " alpha " << shape.alpha_i << " pair " << k << " depth/d_p " << depth;
       worst_angle[b] = std::max(worst_angle[b], angle);
       worst_rel[b] = std::max(worst_rel[b], rel);
       ++count[b];
     }
     EXPECT_GT(count[0], 10);
     EXPECT_GT(count[1], 10);
-    std::printf("[ GP vs exact ] alpha %.2f/%.2f: depth<0.5%% (n=%d) %.3f deg %.3f %%; 0.5-2%% (n=%d) %.3f deg %.3f %%\n",
-                shape.alpha_i, shape.alpha_j, count[0], worst_angle[0], 100 * worst_rel[0], count[1], worst_angle[1],
-                100 * worst_rel[1]);
+    std::printf("[ %s vs exact ] alpha %.2f/%.2f: depth<0.5%% (n=%d) %.3g deg %.3g %%; 0.5-2%% (n=%d) %.3g deg %.3g %%\n",
+                label, shape.alpha_i, shape.alpha_j, count[0], worst_angle[0], 100 * worst_rel[0], count[1],
+                worst_angle[1], 100 * worst_rel[1]);
   }
+}
+
+// GP's own deviation from the exact minimum translation (PW's normal deviates alike) grows with
+// depth and asphericity. For alpha = 0.25 it exceeds the 0.5 deg / 0.7 % and 2 deg / 3 % of the
+// notes: over 1500 pairs it reached 0.75 deg / 0.73 % below 0.5 % d_p and 3.0 deg / 3.1 % at
+// 1.5-2 % d_p, so that shape gets its own envelope.
+TEST(ContactGeometry, NormalAndOverlapMatchMinimumTranslationOracle) {
+  const Envelope gp{{0.005, 0.5, 0.007}, {0.02, 2.0, 0.03}, {0.005, 1.0, 0.01}, {0.02, 3.5, 0.036}};
+  expect_within_envelope_of_minimum_translation(detect_on_device, gp, "GP");
+}
+
+// contact_normal: minimum_translation removes that drift for every shape; what is left is the
+// oracle's own tolerance.
+TEST(ContactGeometry, RefinedNormalAndOverlapAreTheMinimumTranslation) {
+  const Bin tight_small{0.005, 1e-3, 1e-5}, tight_large{0.02, 1e-3, 1e-5};
+  const Envelope refined{tight_small, tight_large, tight_small, tight_large};
+  expect_within_envelope_of_minimum_translation(detect_minimum_translation_on_device, refined, "refined");
 }
 
 // ---- (c) analytic configurations, each along x, y and z ----

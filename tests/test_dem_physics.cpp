@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/time_step.hpp"
+#include "kernels/contact_geometry.hpp"
 #include "tests/dem_test_setup.hpp"
+#include "tests/oracles/oracle_conversions.hpp"
 
 namespace {
 
@@ -392,3 +395,56 @@ TEST(DemPhysics, FloorCarriesTheWeightOfASphereAtRest) {
 }
 
 }  // namespace
+
+namespace {
+
+double angle_deg(Vec3 a, Vec3 b) { return 180.0 / M_PI * std::atan2(norm(cross(a, b)), dot(a, b)); }
+
+// Force on the second of two particles at rest (no damping or friction acts): F_n n.
+Vec3 force_on_second(const DemParameters& p, const Shape& s, Vec3 r, Quat qi, Quat qj, ContactNormal mode) {
+  DemParameters q = p;
+  q.contact_normal = mode;
+  const Vec3 c = 0.5 * (p.box.lo + p.box.hi);
+  Solver solver(q, {s}, fluidize::testing::make_particles({{0, c, qi, {}, {}}, {0, c + r, qj, {}, {}}}));
+  solver.initialize();
+  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().force);
+  return load3(f, 1);
+}
+
+}  // namespace
+
+// contact.normal: with geometric_potential the pair force lies along the GP normal, with
+// minimum_translation along the exact penetration normal, and the Hertz force scales as each
+// mode's depth^(3/2) (R* is the GP one in both). Oblate spheroids at 1.5 % overlap, where the two
+// normals differ by more than a degree.
+TEST(DemPhysics, PairForceFollowsTheChosenContactNormal) {
+  namespace oracle = fluidize::oracle;
+  const double d = 1e-3;
+  const Shape s = make_spheroid(d, 0.25, density);
+  DemParameters p;
+  p.box = fluidize::testing::open_box({0, 0, 0}, {20 * d, 20 * d, 20 * d});
+  p.material = elastic_material(0.3);
+  p.gravity = {0, 0, 0};
+  p.dt = 1e-7;
+  p.skin = 0.1 * d;
+  std::mt19937_64 rng(2026);
+  int tried = 0;
+  for (int found = 0; found < 3 && tried < 200; ++tried) {
+    const Quat qi = oracle::to_quat(oracle::random_quaternion(rng));
+    const Quat qj = oracle::to_quat(oracle::random_quaternion(rng));
+    const auto ei = oracle::oracle_ellipsoid(qi, s.semi_axes), ej = oracle::oracle_ellipsoid(qj, s.semi_axes);
+    const oracle::Vec dir = oracle::random_direction(rng);
+    const Vec3 r = oracle::from_eigen((oracle::tangency_distance(ei.Q, ej.Q, dir) - 0.015 * d) * dir);
+    const ContactGeometry gp = detect_contact(r, ellipsoid_frame(qi, s.semi_axes), ellipsoid_frame(qj, s.semi_axes), -1);
+    const oracle::Translation exact = oracle::minimum_translation(ei.Q, ej.Q, oracle::to_eigen(r), rng);
+    const Vec3 n_exact = oracle::from_eigen(exact.normal);
+    if (!gp.touching || angle_deg(gp.normal, n_exact) < 1.0) continue;
+    ++found;
+    const Vec3 f_gp = force_on_second(p, s, r, qi, qj, ContactNormal::geometric_potential);
+    const Vec3 f_mt = force_on_second(p, s, r, qi, qj, ContactNormal::minimum_translation);
+    EXPECT_LT(angle_deg(f_gp, gp.normal), 1e-9);
+    EXPECT_LT(angle_deg(f_mt, n_exact), 1e-3);
+    EXPECT_NEAR(norm(f_mt) / norm(f_gp), std::pow(exact.depth / gp.overlap, 1.5), 1e-6);
+  }
+  EXPECT_LT(tried, 200) << "no configuration with GP more than 1 deg off the exact normal";
+}
