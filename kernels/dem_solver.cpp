@@ -64,8 +64,13 @@ struct PairRecord {
   Kokkos::View<double*, MemorySpace> overlap_ratio;
   Kokkos::View<int*, MemorySpace> touching;
 
-  // A pair not in contact: no force or torque, no tangential history, a cold GP start.
-  KOKKOS_FORCEINLINE_FUNCTION void separated(int p) const {
+  // A pair not in contact: no force or torque, no tangential history, a cold GP start. A pair
+  // that was not active (touching or cohesive) at the last evaluation already holds exactly that:
+  // the list build zero-fills its buffers and marks the pairs it carries history for as touching.
+  // So only a change is written; most candidates of elongated shapes stay apart step after step,
+  // and clearing them again was a sixth of the spheroid step.
+  KOKKOS_FORCEINLINE_FUNCTION void separated(int p, bool was_active) const {
+    if (!was_active) return;
     store3(tangential, p, Vec3{});
     warm(p, 0) = warm(p, 1) = -1;
     touching(p) = 0;
@@ -265,6 +270,7 @@ void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions)
   auto tangential = pair_tangential_;
   auto warm = pair_warm_start_;
   auto vdw_normal = pair_vdw_normal_;
+  auto touching = pair_touching_;
   Kokkos::parallel_for(
       "dem::carry_history", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(const int p) {
         warm(p, 0) = warm(p, 1) = -1;
@@ -277,6 +283,7 @@ void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions)
             warm(p, 0) = old_warm(q, 0);
             warm(p, 1) = old_warm(q, 1);
             for (int k = 0; k < 3; ++k) vdw_normal(p, k) = old_vdw_normal(q, k);
+            touching(p) = 1;  // so the pair kernel clears the carried history if it is apart now
             return;
           }
         }
@@ -338,7 +345,7 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
           store3(record.torque_i, p, load.torque_i);
           store3(record.torque_j, p, load.torque_j);
         } else {
-          record.separated(p);
+          record.separated(p, record.touching(p) != 0);
         }
       });
 }
@@ -375,9 +382,7 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
         const Shape& si = table(shape(i));
         const Shape& sj = table(shape(j));
         const Vec3 r = box.displacement(load3(x, i), load3(x, j));
-        record.touching(p) = 0;
-        cohesive(p) = 0;
-        record.overlap_ratio(p) = 0;
+        const bool was_active = record.touching(p) != 0 || cohesive(p) != 0;
         const double reach = si.bounding_radius + sj.bounding_radius + range;
         const bool both_spheres = is_sphere(si) && is_sphere(sj);
         // Separating axis along the line of centres: the projections of the two ellipsoids on r
@@ -395,10 +400,16 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
         if (out_of_reach) {
           // Most candidates of elongated shapes end here, before any ContactGeometry is
           // zero-filled (that alone was a tenth of the kernel).
-          record.separated(p);
-          store3(vdw_normal, p, Vec3{});
+          if (was_active) {
+            record.separated(p, true);
+            cohesive(p) = 0;
+            store3(vdw_normal, p, Vec3{});
+          }
           return;
         }
+        record.touching(p) = 0;
+        cohesive(p) = 0;
+        record.overlap_ratio(p) = 0;
         Vec3 f_i{}, t_i{}, t_j{};
         // One conditional expression, so the chosen branch builds g in place: a default-built g
         // assigned later was zero-filled once more per pair. Frames are loaded only where used.

@@ -149,6 +149,7 @@ void DemSolver<ExecSpace>::restart_from(const DemHostState& s) {
   const auto second = to_host_vector(list_.second);
   std::vector<double> tangential(3 * first.size(), 0.0), warm(2 * first.size(), -1.0),
       vdw_normal(3 * first.size(), 0.0);
+  std::vector<int> touching(first.size(), 0);  // pairs with history: the pair kernel clears them if apart
   std::size_t matched = 0;
   for (std::size_t p = 0; p < first.size(); ++p) {
     const auto it = entry_of.find({s.id[first[p]], s.id[second[p]]});
@@ -159,6 +160,7 @@ void DemSolver<ExecSpace>::restart_from(const DemHostState& s) {
     }
     warm[2 * p] = s.history_warm_start[2 * it->second];
     warm[2 * p + 1] = s.history_warm_start[2 * it->second + 1];
+    touching[p] = 1;
     ++matched;
   }
   if (matched != entry_of.size())
@@ -167,6 +169,7 @@ void DemSolver<ExecSpace>::restart_from(const DemHostState& s) {
   from_host_vector(pair_tangential_, tangential, "contact history");
   from_host_vector(pair_warm_start_, warm, "contact warm start");
   from_host_vector(pair_vdw_normal_, vdw_normal, "van der Waals warm start");
+  from_host_vector(pair_touching_, touching, "contact flags");
   step_ = s.step;
   time_ = s.time;
   iteration_cap_hits_ = s.iteration_cap_hits;
