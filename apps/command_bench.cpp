@@ -82,6 +82,9 @@ int run_bench(const BenchOptions& o) {
     const fs::path bed = fs::path(o.bed_dir) / name.str();
     if (fs::exists(bed)) {
       solver.restart_from(from_checkpoint(read_checkpoint(bed.string())));
+      // A restart keeps the checkpoint's particle order (so that it continues bitwise); a bed
+      // cached by an older build may predate the cell order: sort it now, as a list build would.
+      solver.rebuild_pairs_if_needed(true);
     } else {
       std::fprintf(stderr, "bench: pouring the alpha = %g bed for %g s (once; cached in %s)\n", alpha, o.settle_time,
                    bed.string().c_str());

@@ -1,5 +1,6 @@
 #include "kernels/dem_solver.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/backends.hpp"
@@ -7,6 +8,7 @@
 #include "kernels/contact_geometry.hpp"
 #include "kernels/deterministic_sum.hpp"
 #include "kernels/ellipsoid.hpp"
+#include "kernels/particle_order.hpp"
 #include "kernels/rigid_rotation.hpp"
 #include "kernels/wall_contact.hpp"
 
@@ -81,6 +83,10 @@ struct PairRecord {
   }
 };
 
+// A stored GP root of the pair (i, j) as the root of (j, i): s -> 1 - s. The markers outside
+// (0, 1) (-1: cold start; 0: a sphere pair's unused roots) stay as they are.
+KOKKOS_INLINE_FUNCTION double mirrored_root(double s) { return (s > 0 && s < 1) ? 1 - s : s; }
+
 KOKKOS_INLINE_FUNCTION double effective_mass(const Shape& si, const Shape& sj) {
   return si.mass * sj.mass / (si.mass + sj.mass);
 }
@@ -127,6 +133,8 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
     Kokkos::deep_copy(sphere_pairs_, host);
   }
   update_bounding_radii();
+  for (const Shape& s : shapes) max_bounding_radius_ = std::max(max_bounding_radius_, s.bounding_radius);
+  if (params.vdw.hamaker > 0) max_bounding_radius_ += 0.5 * params.vdw.h_max;  // as update_bounding_radii
 }
 
 template <class ExecSpace>
@@ -239,12 +247,43 @@ void DemSolver<ExecSpace>::rebuild_pairs_if_needed(bool force_rebuild) {
   PhaseTimer<ExecSpace> t(timers_.broad_phase);
   if (!force_rebuild && list_.num_particles() == particles_.size() && !list_.needs_rebuild(particles_.position))
     return;
-  rebuild_pairs(particles_.position);
+  if (!params_.spatial_sort) {
+    rebuild_pairs(particles_.position);
+    return;
+  }
+  // The grid of the list build itself (its cells are the pair cutoff wide).
+  const CellGrid grid = make_cell_grid(params_.box, 2 * max_bounding_radius_ + params_.skin, particles_.size());
+  const View<int*> old_index = order_by_cell<ExecSpace>(particles_.position, grid);
+  reorder_particles(old_index);
+  rebuild_pairs(particles_.position, old_index);
 }
 
 template <class ExecSpace>
-void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions) {
-  // Keep the old list and its history so touching pairs carry their tangential spring.
+void DemSolver<ExecSpace>::reorder_particles(View<const int*> old_index) {
+  reorder_rows<ExecSpace>(particles_.id, old_index);
+  reorder_rows<ExecSpace>(particles_.shape, old_index);
+  reorder_rows<ExecSpace>(particles_.position, old_index);
+  reorder_rows<ExecSpace>(particles_.velocity, old_index);
+  reorder_rows<ExecSpace>(particles_.quaternion, old_index);
+  reorder_rows<ExecSpace>(particles_.angular_momentum, old_index);
+  reorder_rows<ExecSpace>(particles_.force, old_index);
+  reorder_rows<ExecSpace>(particles_.torque, old_index);
+  reorder_rows<ExecSpace>(wall_history_, old_index);
+  reorder_rows<ExecSpace>(wall_touching_, old_index);
+  reorder_rows<ExecSpace>(wall_overlap_ratio_, old_index);
+  reorder_rows<ExecSpace>(wall_force_z_, old_index);
+  reorder_rows<ExecSpace>(coordination_, old_index);
+  reorder_rows<ExecSpace>(external_force_, old_index);
+  // Functions of the state above: recomputed, the same bits as moved.
+  update_bounding_radii();
+  update_shape_frames();
+}
+
+template <class ExecSpace>
+void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions, View<const int*> old_index) {
+  // Keep the old list and its history so touching pairs carry their tangential spring. After a
+  // reorder, old_index maps the particles to the indices the old list knew them by; a pair the
+  // old half list held as (j, i) has its history seen from the other side.
   const auto old_offsets = list_.offsets;
   const auto old_second = list_.second;
   const auto old_tangential = pair_tangential_;
@@ -271,21 +310,26 @@ void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions)
   auto warm = pair_warm_start_;
   auto vdw_normal = pair_vdw_normal_;
   auto touching = pair_touching_;
+  const bool reordered = old_index.extent(0) > 0;
   Kokkos::parallel_for(
       "dem::carry_history", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(const int p) {
         warm(p, 0) = warm(p, 1) = -1;
         if (!had_list) return;
-        const int i = first(p);
-        const long long partner = id(second(p));
-        for (int q = old_offsets(i); q < old_offsets(i + 1); ++q) {
-          if (id(old_second(q)) == partner) {
-            for (int k = 0; k < 3; ++k) tangential(p, k) = old_tangential(q, k);
-            warm(p, 0) = old_warm(q, 0);
-            warm(p, 1) = old_warm(q, 1);
-            for (int k = 0; k < 3; ++k) vdw_normal(p, k) = old_vdw_normal(q, k);
-            touching(p) = 1;  // so the pair kernel clears the carried history if it is apart now
-            return;
-          }
+        const int a = reordered ? old_index(first(p)) : first(p);
+        const int b = reordered ? old_index(second(p)) : second(p);
+        const bool mirrored = b < a;
+        const int owner = mirrored ? b : a, partner = mirrored ? a : b;
+        for (int q = old_offsets(owner); q < old_offsets(owner + 1); ++q) {
+          if (old_second(q) != partner) continue;
+          // Seen from the other particle: the slip and the common normal change sign, and the GP
+          // curve's parameter s becomes 1 - s, so the two roots swap. 0 - x, not -x: an empty
+          // history must stay +0, as a restart (which stores only non-zero history) rebuilds it.
+          for (int k = 0; k < 3; ++k) tangential(p, k) = mirrored ? 0.0 - old_tangential(q, k) : old_tangential(q, k);
+          for (int k = 0; k < 3; ++k) vdw_normal(p, k) = mirrored ? 0.0 - old_vdw_normal(q, k) : old_vdw_normal(q, k);
+          warm(p, 0) = mirrored ? mirrored_root(old_warm(q, 1)) : old_warm(q, 0);
+          warm(p, 1) = mirrored ? mirrored_root(old_warm(q, 0)) : old_warm(q, 1);
+          touching(p) = 1;  // so the pair kernel clears the carried history if it is apart now
+          return;
         }
       });
 }
@@ -319,7 +363,7 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
   auto sphere_pairs = sphere_pairs_;
   const int num_shapes = shapes_.size();
   Kokkos::parallel_for(
-      "dem::sphere_pair_forces", Kokkos::RangePolicy<ExecSpace>(0, list_.num_pairs()), KOKKOS_LAMBDA(const int p) {
+      "dem::sphere_pair_forces", Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>(0, list_.num_pairs()), KOKKOS_LAMBDA(const int p) {
         const int i = first(p), j = second(p);
         const Shape& si = table(shape(i));
         const Shape& sj = table(shape(j));
@@ -376,7 +420,7 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   // (high bits) in the same pass.
   long long packed_flags = 0;
   Kokkos::parallel_reduce(
-      "dem::pair_forces", Kokkos::RangePolicy<ExecSpace>(0, list_.num_pairs()),
+      "dem::pair_forces", Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>(0, list_.num_pairs()),
       KOKKOS_LAMBDA(const int p, long long& flag_sum) {
         const int i = first(p), j = second(p);
         const Shape& si = table(shape(i));
@@ -396,7 +440,8 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
                                            ? r2 - kx::sqrt(stored_quadratic_form(shape_Q, i, r)) -
                                                  kx::sqrt(stored_quadratic_form(shape_Q, j, r))
                                            : 0.0;
-        const bool out_of_reach = !in_bounds || (!both_spheres && scaled_axis_gap >= range * kx::sqrt(r2));
+        const bool out_of_reach =
+            !in_bounds || (!both_spheres && scaled_axis_gap >= (cohesion ? range * kx::sqrt(r2) : 0.0));
         if (out_of_reach) {
           // Most candidates of elongated shapes end here, before any ContactGeometry is
           // zero-filled (that alone was a tenth of the kernel).

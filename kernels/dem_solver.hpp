@@ -30,6 +30,9 @@ struct DemParameters {
   double dt = 0;
   double skin = 0;  // Verlet skin [m]
   ContactNormal contact_normal = ContactNormal::geometric_potential;  // ellipsoid pairs only
+  // Relabel the particles cell by cell at each pair-list build, for memory locality
+  // (kernels/particle_order.hpp). Indices then change during a run: follow particles by id.
+  bool spatial_sort = true;
   VanDerWaals vdw;  // particle-particle cohesion; hamaker = 0 (default) switches it off
   bool wall_cohesion = true;  // with vdw on, the flat walls attract too (sphere-plane law, no history)
 };
@@ -123,7 +126,9 @@ class DemSolver {
   void kick_half();
   void drift();
   void rebuild_pairs_if_needed(bool force_rebuild);
-  void rebuild_pairs(View<const double* [3]> from_positions);
+  // old_index: after reorder_particles, the map new index -> index the current list knows.
+  void rebuild_pairs(View<const double* [3]> from_positions, View<const int*> old_index = {});
+  void reorder_particles(View<const int*> old_index);
   void compute_pair_forces();
   void compute_sphere_pair_forces();
   void compute_ellipsoid_pair_forces();
@@ -142,6 +147,7 @@ class DemSolver {
   View<SpherePair*> sphere_pairs_;  // closed-form spheres: per (shape_i, shape_j)
   NeighborList<ExecSpace> list_;
   View<double*> bounding_radius_;
+  double max_bounding_radius_ = 0;  // over the shapes, with the van der Waals reach
   // Shape matrices A = R diag(a^-2..) R^T and Q = A^-1 per particle, computed once per step
   // rather than once per pair (not kept up to date for closed-form spheres).
   View<double* [6]> shape_A_;

@@ -27,7 +27,7 @@ inline ParticleState<TestMemSpace> make_particles(const std::vector<PlacedPartic
   auto q = Kokkos::create_mirror_view(s.quaternion);
   auto L = Kokkos::create_mirror_view(s.angular_momentum);
   for (int i = 0; i < n; ++i) {
-    id(i) = 100 + i;  // ids differ from indices on purpose
+    id(i) = 100 + i;  // ids differ from indices on purpose (index_of_placed relies on this offset)
     shape(i) = placed[i].shape;
     store3(x, i, placed[i].position);
     store3(v, i, placed[i].velocity);
@@ -43,23 +43,34 @@ inline ParticleState<TestMemSpace> make_particles(const std::vector<PlacedPartic
   return s;
 }
 
-// Host copies of the fields tests look at.
+// Host copies of the fields tests look at, entry k for the k-th placed particle: the solver
+// reorders its particles by cell (DemParameters::spatial_sort), so indices are not stable.
 struct HostView {
-  std::vector<Vec3> position, velocity, angular_momentum;
+  std::vector<Vec3> position, velocity, angular_momentum, force;
   std::vector<Quat> orientation;
 };
+
+// The solver's current index of the k-th particle given to make_particles.
+inline std::vector<int> index_of_placed(const ParticleState<TestMemSpace>& s) {
+  auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.id);
+  std::vector<int> index(s.size(), -1);
+  for (int i = 0; i < s.size(); ++i) index.at(id(i) - 100) = i;
+  return index;
+}
 
 inline HostView read_back(const ParticleState<TestMemSpace>& s) {
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.position);
   auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.velocity);
   auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.quaternion);
   auto L = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.angular_momentum);
+  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.force);
   HostView h;
-  for (int i = 0; i < s.size(); ++i) {
+  for (const int i : index_of_placed(s)) {
     h.position.push_back(load3(x, i));
     h.velocity.push_back(load3(v, i));
     h.orientation.push_back(load_quat(q, i));
     h.angular_momentum.push_back(load3(L, i));
+    h.force.push_back(load3(f, i));
   }
   return h;
 }

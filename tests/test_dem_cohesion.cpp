@@ -204,6 +204,7 @@ TEST(DemCohesion, WallForceIsTheSpherePlaneLawOnEveryFlatWall) {
     solver.initialize();
     auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().force);
     auto t = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().torque);
+    const std::vector<int> index = fluidize::testing::index_of_placed(solver.particles());
     double worst_force = 0, worst_torque = 0;
     for (std::size_t i = 0; i < placed.size(); ++i) {
       WallExpectation e;
@@ -215,7 +216,7 @@ TEST(DemCohesion, WallForceIsTheSpherePlaneLawOnEveryFlatWall) {
           e.torque += one.torque;
         }
       }
-      const Vec3 got_f = load3(f, int(i)), got_t = load3(t, int(i));
+      const Vec3 got_f = load3(f, index[i]), got_t = load3(t, index[i]);
       SCOPED_TRACE("particle " + std::to_string(i) + (on ? " with" : " without") + " wall cohesion");
       if (placed[i].walls.empty() || !on) {
         EXPECT_EQ(norm(got_f), 0.0);

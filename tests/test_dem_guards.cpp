@@ -50,9 +50,13 @@ TEST(DemGuards, NonFiniteStateNamesTheParticle) {
   Solver solver(small_box(), {s}, fluidize::testing::make_particles(placed));
   solver.initialize();
   EXPECT_EQ(solver.diagnostics().first_non_finite, -1);
-  poison_velocity(solver.particles(), 3);
+  poison_velocity(solver.particles(), fluidize::testing::index_of_placed(solver.particles())[3]);
   solver.step();
-  EXPECT_EQ(solver.diagnostics().first_non_finite, 3);
+  // The diagnostic is an index (the solver reorders particles): the one it names is the fourth placed.
+  const int bad = solver.diagnostics().first_non_finite;
+  ASSERT_GE(bad, 0);
+  auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().id);
+  EXPECT_EQ(id(bad), 103);
 }
 
 TEST(DemGuards, WorstOverlapNamesThePairAndItsDepth) {

@@ -407,8 +407,7 @@ Vec3 force_on_second(const DemParameters& p, const Shape& s, Vec3 r, Quat qi, Qu
   const Vec3 c = 0.5 * (p.box.lo + p.box.hi);
   Solver solver(q, {s}, fluidize::testing::make_particles({{0, c, qi, {}, {}}, {0, c + r, qj, {}, {}}}));
   solver.initialize();
-  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().force);
-  return load3(f, 1);
+  return fluidize::testing::read_back(solver.particles()).force[1];
 }
 
 }  // namespace
@@ -447,4 +446,58 @@ TEST(DemPhysics, PairForceFollowsTheChosenContactNormal) {
     EXPECT_NEAR(norm(f_mt) / norm(f_gp), std::pow(exact.depth / gp.overlap, 1.5), 1e-6);
   }
   EXPECT_LT(tried, 200) << "no configuration with GP more than 1 deg off the exact normal";
+}
+
+// A list build after the particles were relabelled (DemParameters::spatial_sort) may find a pair
+// the other way round: its history is then seen from the other particle. Two spheroids in sliding
+// contact, relabelled mid-contact so the pair is mirrored, move as without the relabelling: the
+// same to round-off (the mirrored pair's contact is computed with the roles swapped), where a
+// spring carried with the wrong sign would turn the friction force round.
+TEST(DemPhysics, ContactHistorySurvivesARelabellingThatMirrorsThePair) {
+  const double d = 1e-3;
+  const Shape s = make_spheroid(d, 2.0, density);
+  DemParameters p;
+  p.box = fluidize::testing::open_box({0, 0, 0}, {20 * d, 20 * d, 20 * d});
+  p.material = elastic_material(0.3);
+  p.gravity = {0, 0, 0};
+  p.dt = 2e-7;
+  p.skin = 0.1 * d;
+  p.spatial_sort = false;  // the relabelling is done by hand below
+  const Vec3 c{10 * d, 10 * d, 10 * d};
+  const Quat tilt = axis_angle(Vec3{1, 0, 0}, 0.4);  // keeps its half-width along x
+  // Side by side along x, overlapping by 0.3 % of d; the second, tilted about x, slides along y and z.
+  const double r_e = s.semi_axes.x;
+  const std::vector<PlacedParticle> placed = {{0, c, Quat{}, {}, {}},
+                                              {0, c + Vec3{2 * r_e - 0.003 * d, 0, 0}, tilt, {0, 0.02, 0.005}, {0, 0, 1e-12}}};
+  Solver plain(p, {s}, fluidize::testing::make_particles(placed));
+  Solver relabelled(p, {s}, fluidize::testing::make_particles(placed));
+  plain.initialize();
+  relabelled.initialize();
+  for (int k = 0; k < 50; ++k) {
+    plain.step();
+    relabelled.step();
+  }
+  ASSERT_EQ(plain.diagnostics().contacts, 1);
+  Kokkos::View<int*, TestMemSpace> swap("swap", 2);
+  auto h = Kokkos::create_mirror_view(swap);
+  h(0) = 1;
+  h(1) = 0;
+  Kokkos::deep_copy(swap, h);
+  relabelled.reorder_particles(swap);
+  relabelled.rebuild_pairs(relabelled.particles().position, swap);
+  plain.rebuild_pairs(plain.particles().position);
+  for (int k = 0; k < 150; ++k) {  // the pair is pushed apart in ~400 steps
+    plain.step();
+    relabelled.step();
+  }
+  ASSERT_EQ(plain.diagnostics().contacts, 1);
+  const auto a = fluidize::testing::read_back(plain.particles());
+  const auto b = fluidize::testing::read_back(relabelled.particles());
+  ASSERT_GT(norm(a.force[0]), 0);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT(norm(a.force[i] - b.force[i]), 1e-8 * norm(a.force[i])) << "particle " << i;
+    EXPECT_LT(norm(a.velocity[i] - b.velocity[i]), 1e-10 * 0.02) << "particle " << i;
+    EXPECT_LT(norm(a.angular_momentum[i] - b.angular_momentum[i]), 1e-8 * norm(a.angular_momentum[i]) + 1e-30)
+        << "particle " << i;
+  }
 }
