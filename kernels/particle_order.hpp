@@ -5,6 +5,7 @@
 // written. Relabelling the particles cell by cell at each list build keeps neighbours nearby in
 // memory (BENCHMARKS.md: +30 % for spheres on two threads).
 #include <Kokkos_Core.hpp>
+#include <string>
 
 #include "core/vec3.hpp"
 #include "kernels/csr_sort.hpp"
@@ -26,28 +27,38 @@ Kokkos::View<int*, typename ExecSpace::memory_space> order_by_cell(const Positio
   return old_index;
 }
 
+namespace particle_order_detail {
+// Row k of `to` <- row old_index(k) of `from`. A functor: nvcc allows no if-constexpr in which an
+// extended lambda would first capture a variable.
+template <class View, class IndexView>
+struct RowGather {
+  View to;
+  View from;
+  IndexView old_index;
+  KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
+    const int src = old_index(k);
+    if constexpr (View::rank == 1) {
+      to(k) = from(src);
+    } else if constexpr (View::rank == 2) {
+      for (int a = 0; a < static_cast<int>(to.extent(1)); ++a) to(k, a) = from(src, a);
+    } else {
+      for (int a = 0; a < static_cast<int>(to.extent(1)); ++a)
+        for (int b = 0; b < static_cast<int>(to.extent(2)); ++b) to(k, a, b) = from(src, a, b);
+    }
+  }
+};
+}  // namespace particle_order_detail
+
 // Applies the order to one per-particle array in place: row k becomes old row old_index(k). In
 // place (through a copy) so that views other objects hold stay valid.
 template <class ExecSpace, class View, class IndexView>
 void reorder_rows(const View& v, const IndexView& old_index) {
   static_assert(View::rank >= 1 && View::rank <= 3, "reorder_rows: per-particle arrays have rank 1 to 3");
-  const auto old_rows = Kokkos::create_mirror(typename ExecSpace::memory_space(), v);
+  View old_rows(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(v.label()) + ".before_reorder"),
+                v.layout());
   Kokkos::deep_copy(old_rows, v);
-  const int n = static_cast<int>(v.extent(0));
-  const int m1 = View::rank >= 2 ? static_cast<int>(v.extent(1)) : 1;
-  const int m2 = View::rank >= 3 ? static_cast<int>(v.extent(2)) : 1;
-  Kokkos::parallel_for(
-      "fluidize::reorder_rows", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const int k) {
-        const int from = old_index(k);
-        if constexpr (View::rank == 1) {
-          v(k) = old_rows(from);
-        } else if constexpr (View::rank == 2) {
-          for (int a = 0; a < m1; ++a) v(k, a) = old_rows(from, a);
-        } else {
-          for (int a = 0; a < m1; ++a)
-            for (int b = 0; b < m2; ++b) v(k, a, b) = old_rows(from, a, b);
-        }
-      });
+  Kokkos::parallel_for("fluidize::reorder_rows", Kokkos::RangePolicy<ExecSpace>(0, static_cast<int>(v.extent(0))),
+                       particle_order_detail::RowGather<View, IndexView>{v, old_rows, old_index});
 }
 
 }  // namespace fluidize
