@@ -143,58 +143,68 @@ struct Envelope {
 };
 
 using Detector = std::vector<ContactGeometry> (*)(const std::vector<PairInput>&);
+struct DetectorUnderTest {
+  Detector detect;
+  Envelope envelope;
+  const char* label;
+};
 
-void expect_within_envelope_of_minimum_translation(Detector detect, const Envelope& env, const char* label) {
+// One set of random overlapping pairs per shape pair and one oracle solve per pair (the costly
+// part), checked against every detector.
+void expect_within_envelopes_of_minimum_translation(const std::vector<DetectorUnderTest>& detectors) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> overlap(0.0002, 0.022);
+  const double small_depth = detectors.front().envelope.small.max_depth;
+  const double large_depth = detectors.front().envelope.large.max_depth;
   for (const PairShape& shape : same_and_mixed_shapes()) {
     const bool oblate = std::min(shape.alpha_i, shape.alpha_j) < 0.3;
     std::vector<PairInput> pairs;
     for (int k = 0; k < 100; ++k) pairs.push_back(random_pair(shape, -overlap(rng), rng));
-    const auto got = detect(pairs);
-    double worst_angle[2] = {0, 0}, worst_rel[2] = {0, 0};
-    int count[2] = {0, 0};
-    for (size_t k = 0; k < pairs.size(); ++k) {
-      const auto ei = oracle_ellipsoid(pairs[k].qi, pairs[k].semi_i);
-      const auto ej = oracle_ellipsoid(pairs[k].qj, pairs[k].semi_j);
-      const auto exact = oracle::minimum_translation(ei.Q, ej.Q, to_eigen(pairs[k].r), rng);
-      const double depth = exact.depth / shape.mean_diameter();
-      ASSERT_GT(depth, 0);
-      ASSERT_TRUE(got[k].touching) << "pair " << k;
-      if (depth > env.large.max_depth) continue;
-      const int b = depth < env.small.max_depth ? 0 : 1;
-      const Bin& bin = b == 0 ? (oblate ? env.small_oblate : env.small) : (oblate ? env.large_oblate : env.large);
-      const double angle = angle_deg(got[k].normal, from_eigen(exact.normal));
-      const double rel = std::abs(got[k].overlap - exact.depth) / exact.depth;
-      EXPECT_LT(angle, bin.max_angle_deg) << label << " alpha " << shape.alpha_i << " pair " << k << " depth/d_p " << depth;
-      EXPECT_LT(rel, bin.max_rel_error) << label << " alpha " << shape.alpha_i << " pair " << k << " depth/d_p " << depth;
-      worst_angle[b] = std::max(worst_angle[b], angle);
-      worst_rel[b] = std::max(worst_rel[b], rel);
-      ++count[b];
+    std::vector<oracle::Translation> exact;
+    for (const PairInput& pair : pairs)
+      exact.push_back(oracle::minimum_translation(oracle_ellipsoid(pair.qi, pair.semi_i).Q,
+                                                  oracle_ellipsoid(pair.qj, pair.semi_j).Q, to_eigen(pair.r), rng));
+    for (const DetectorUnderTest& d : detectors) {
+      const Envelope& env = d.envelope;
+      const auto got = d.detect(pairs);
+      double worst_angle[2] = {0, 0}, worst_rel[2] = {0, 0};
+      int count[2] = {0, 0};
+      for (size_t k = 0; k < pairs.size(); ++k) {
+        const double depth = exact[k].depth / shape.mean_diameter();
+        ASSERT_GT(depth, 0);
+        ASSERT_TRUE(got[k].touching) << d.label << " pair " << k;
+        if (depth > large_depth) continue;
+        const int b = depth < small_depth ? 0 : 1;
+        const Bin& bin = b == 0 ? (oblate ? env.small_oblate : env.small) : (oblate ? env.large_oblate : env.large);
+        const double angle = angle_deg(got[k].normal, from_eigen(exact[k].normal));
+        const double rel = std::abs(got[k].overlap - exact[k].depth) / exact[k].depth;
+        EXPECT_LT(angle, bin.max_angle_deg) << d.label << " alpha " << shape.alpha_i << " pair " << k << " depth/d_p " << depth;
+        EXPECT_LT(rel, bin.max_rel_error) << d.label << " alpha " << shape.alpha_i << " pair " << k << " depth/d_p " << depth;
+        worst_angle[b] = std::max(worst_angle[b], angle);
+        worst_rel[b] = std::max(worst_rel[b], rel);
+        ++count[b];
+      }
+      EXPECT_GT(count[0], 10);
+      EXPECT_GT(count[1], 10);
+      std::printf("[ %s vs exact ] alpha %.2f/%.2f: depth<0.5%% (n=%d) %.3g deg %.3g %%; 0.5-2%% (n=%d) %.3g deg %.3g %%\n",
+                  d.label, shape.alpha_i, shape.alpha_j, count[0], worst_angle[0], 100 * worst_rel[0], count[1],
+                  worst_angle[1], 100 * worst_rel[1]);
     }
-    EXPECT_GT(count[0], 10);
-    EXPECT_GT(count[1], 10);
-    std::printf("[ %s vs exact ] alpha %.2f/%.2f: depth<0.5%% (n=%d) %.3g deg %.3g %%; 0.5-2%% (n=%d) %.3g deg %.3g %%\n",
-                label, shape.alpha_i, shape.alpha_j, count[0], worst_angle[0], 100 * worst_rel[0], count[1],
-                worst_angle[1], 100 * worst_rel[1]);
   }
 }
 
 // GP's own deviation from the exact minimum translation (PW's normal deviates alike) grows with
 // depth and asphericity. For alpha = 0.25 it exceeds the 0.5 deg / 0.7 % and 2 deg / 3 % of the
 // notes: over 1500 pairs it reached 0.75 deg / 0.73 % below 0.5 % d_p and 3.0 deg / 3.1 % at
-// 1.5-2 % d_p, so that shape gets its own envelope.
+// 1.5-2 % d_p, so that shape gets its own envelope. contact.normal: minimum_translation removes
+// that drift for every shape; what is left is the oracle's own tolerance.
 TEST(ContactGeometry, NormalAndOverlapMatchMinimumTranslationOracle) {
   const Envelope gp{{0.005, 0.5, 0.007}, {0.02, 2.0, 0.03}, {0.005, 1.0, 0.01}, {0.02, 3.5, 0.036}};
-  expect_within_envelope_of_minimum_translation(detect_on_device, gp, "GP");
-}
-
-// contact_normal: minimum_translation removes that drift for every shape; what is left is the
-// oracle's own tolerance.
-TEST(ContactGeometry, RefinedNormalAndOverlapAreTheMinimumTranslation) {
-  const Bin tight_small{0.005, 1e-3, 1e-5}, tight_large{0.02, 1e-3, 1e-5};
+  // Measured: 8.5e-4 deg and 1.1e-9 at worst (alpha 0.25, 1.5-2 % of d_p).
+  const Bin tight_small{0.005, 3e-3, 1e-7}, tight_large{0.02, 3e-3, 1e-7};
   const Envelope refined{tight_small, tight_large, tight_small, tight_large};
-  expect_within_envelope_of_minimum_translation(detect_minimum_translation_on_device, refined, "refined");
+  expect_within_envelopes_of_minimum_translation(
+      {{detect_on_device, gp, "GP"}, {detect_minimum_translation_on_device, refined, "refined"}});
 }
 
 // ---- (c) analytic configurations, each along x, y and z ----
