@@ -1,7 +1,7 @@
 # The seed's poured packing for aspect ratio alpha = 0.25 (AIChE J. 62:62-77, 2016, Table 2):
 # 18,000 spheroids, d_p = 1 mm, poured into a bed 60 x 6 x 480 d_p (periodic in y) and
 # settled to rest; the packed-bed porosity is the first measurement. No cohesion
-# (Hamaker 0) and no rolling friction. Keys and units: docs/case-file.md. All values SI.
+# (Hamaker 0); rolling friction 0.01 d_p, which the seed does not give. Keys and units: docs/case-file.md. All values SI.
 name: seed-packing-alpha-0.25
 seed: 1
 
