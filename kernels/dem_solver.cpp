@@ -305,7 +305,6 @@ void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions,
 
   auto first = list_.first;
   auto second = list_.second;
-  auto id = particles_.id;
   auto tangential = pair_tangential_;
   auto warm = pair_warm_start_;
   auto vdw_normal = pair_vdw_normal_;
