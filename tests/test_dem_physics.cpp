@@ -30,6 +30,18 @@ Material elastic_material(double c_n) {
 
 Vec3 axis(int k) { return k == 0 ? Vec3{1, 0, 0} : (k == 1 ? Vec3{0, 1, 0} : Vec3{0, 0, 1}); }
 
+// An open box of 20 x 20 x 20 d without gravity, the elastic material with c_n = 0.3: a few
+// particles in empty space.
+DemParameters gravity_free_box(double d, double dt) {
+  DemParameters p;
+  p.box = fluidize::testing::open_box({0, 0, 0}, {20 * d, 20 * d, 20 * d});
+  p.material = elastic_material(0.3);
+  p.gravity = {0, 0, 0};
+  p.dt = dt;
+  p.skin = 0.1 * d;
+  return p;
+}
+
 struct ImpactRecord {
   double contact_time = 0;
   double max_overlap = 0;
@@ -307,12 +319,7 @@ TEST(DemPhysics, BlockSlidesOnAnInclineOnlyAboveTheFrictionAngle) {
 TEST(DemPhysics, FreeRotationKeepsAngularMomentumAndEnergy) {
   const double d = 1e-3;
   const Shape s = make_spheroid(d, 2.5, density);
-  DemParameters p;
-  p.box = fluidize::testing::open_box({0, 0, 0}, {20 * d, 20 * d, 20 * d});
-  p.material = elastic_material(0.3);
-  p.gravity = {0, 0, 0};
-  p.dt = 1e-5;
-  p.skin = 0.1 * d;
+  DemParameters p = gravity_free_box(d, 1e-5);
   const Vec3 L0 = s.inertia.x * Vec3{300, -200, 500};
   Solver solver(p, {s}, fluidize::testing::make_particles({{0, {10 * d, 10 * d, 10 * d}, axis_angle(normalized(Vec3{1, 2, 3}), 0.7), {}, L0}}));
   solver.initialize();
@@ -420,12 +427,7 @@ TEST(DemPhysics, PairForceFollowsTheChosenContactNormal) {
   namespace oracle = fluidize::oracle;
   const double d = 1e-3;
   const Shape s = make_spheroid(d, 0.25, density);
-  DemParameters p;
-  p.box = fluidize::testing::open_box({0, 0, 0}, {20 * d, 20 * d, 20 * d});
-  p.material = elastic_material(0.3);
-  p.gravity = {0, 0, 0};
-  p.dt = 1e-7;
-  p.skin = 0.1 * d;
+  DemParameters p = gravity_free_box(d, 1e-7);
   std::mt19937_64 rng(2026);
   int tried = 0;
   for (int found = 0; found < 3 && tried < 200; ++tried) {
@@ -456,12 +458,7 @@ TEST(DemPhysics, PairForceFollowsTheChosenContactNormal) {
 TEST(DemPhysics, ContactHistorySurvivesARelabellingThatMirrorsThePair) {
   const double d = 1e-3;
   const Shape s = make_spheroid(d, 2.0, density);
-  DemParameters p;
-  p.box = fluidize::testing::open_box({0, 0, 0}, {20 * d, 20 * d, 20 * d});
-  p.material = elastic_material(0.3);
-  p.gravity = {0, 0, 0};
-  p.dt = 2e-7;
-  p.skin = 0.1 * d;
+  DemParameters p = gravity_free_box(d, 2e-7);
   p.spatial_sort = false;  // the relabelling is done by hand below
   const Vec3 c{10 * d, 10 * d, 10 * d};
   const Quat tilt = axis_angle(Vec3{1, 0, 0}, 0.4);  // keeps its half-width along x
