@@ -12,11 +12,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -337,6 +339,29 @@ class Section {
     if (f) out = f->flag();
     return f.has_value();
   }
+  // A word from a fixed list; each choice may carry a short meaning for the error message
+  // ("must be a (meaning), b or c, got 'x'").
+  struct Choice {
+    const char* word;
+    const char* meaning = nullptr;
+  };
+  bool read_choice(const std::string& key, std::string& out, std::initializer_list<Choice> choices) const {
+    auto f = get(key);
+    if (!f) return false;
+    const std::string word = f->text();
+    std::string listed;
+    std::size_t k = 0;
+    for (const Choice& c : choices) {
+      if (word == c.word) {
+        out = word;
+        return true;
+      }
+      listed += (k == 0 ? "" : (k + 1 == choices.size() ? " or " : ", ")) + std::string(c.word) +
+                (c.meaning ? std::string(" (") + c.meaning + ")" : "");
+      ++k;
+    }
+    fail(key, "must be " + listed + ", got '" + word + "'");
+  }
 
  private:
   [[noreturn]] void fail_here(const std::string& reason) const {
@@ -519,25 +544,13 @@ GasConfig read_gas(const Section& s, bool present) {
     g.cells_z = whole(n.z, "z (height)", 2);
   }
   s.read("dem_steps_per_gas_step", g.dem_steps_per_gas_step, 1, 100000);
-  if (auto f = s.get("drag_law")) {
-    g.drag_law = f->text();
-    if (g.drag_law != "hoelzer_sommerfeld" && g.drag_law != "di_felice" && g.drag_law != "ergun_wen_yu")
-      s.fail("drag_law", "must be hoelzer_sommerfeld, di_felice or ergun_wen_yu, got '" + g.drag_law + "'");
-  }
-  if (auto f = s.get("start")) {
-    g.start = f->text();
-    if (g.start != "after_settling" && g.start != "immediately")
-      s.fail("start", "must be after_settling (the seed's protocol: pour, settle, then gas) or immediately, got '" +
-                          g.start + "'");
-  }
+  s.read_choice("drag_law", g.drag_law, {{"hoelzer_sommerfeld"}, {"di_felice"}, {"ergun_wen_yu"}});
+  s.read_choice("start", g.start,
+                {{"after_settling", "the seed's protocol: pour, settle, then gas"}, {"immediately"}});
   s.read("probe_height", g.probe_height, non_negative());
   s.read("pressure_tolerance", g.pressure_tolerance, strictly_between(0, 1e-3));
-  if (auto f = s.get("turbulence")) {
-    g.turbulence = f->text();
-    if (g.turbulence != "laminar" && g.turbulence != "k_epsilon")
-      s.fail("turbulence", "must be laminar (the gas viscosity) or k_epsilon (the seed's effective viscosity), got '" +
-                               g.turbulence + "'");
-  }
+  s.read_choice("turbulence", g.turbulence,
+                {{"laminar", "the gas viscosity"}, {"k_epsilon", "the seed's effective viscosity"}});
   const bool has_intensity = s.read("inlet_turbulence_intensity", g.inlet_turbulence_intensity, above_up_to(0, 1));
   const bool has_length = s.read("inlet_length_scale", g.inlet_length_scale, positive());
   if ((has_intensity || has_length) && g.turbulence != "k_epsilon")
@@ -567,14 +580,8 @@ CaseConfig read_case(const std::string& source, const YAML::Node& root) {
   c.output = read_output(top.child(
       "output", {"snapshot_interval", "timeseries_interval", "checkpoint_interval", "progress_interval"}));
   top.child("neighbor", {"skin"}).read("skin", c.neighbor.skin, above_up_to(0, 1));
-  {
-    const Section contact = top.child("contact", {"normal"});
-    if (auto f = contact.get("normal")) {
-      c.contact.normal = f->text();
-      if (c.contact.normal != "minimum_translation" && c.contact.normal != "geometric_potential")
-        contact.fail("normal", "must be minimum_translation or geometric_potential, got '" + c.contact.normal + "'");
-    }
-  }
+  top.child("contact", {"normal"})
+      .read_choice("normal", c.contact.normal, {{"minimum_translation"}, {"geometric_potential"}});
   top.child("guard", {"max_overlap_fraction"})
       .read("max_overlap_fraction", c.guard.max_overlap_fraction, above_up_to(0, 1));
   c.cohesion =
