@@ -49,6 +49,7 @@ GasSolver<ExecSpace>::GasSolver(const GasParameters& params) : params_(params) {
     turbulence_ = std::make_shared<KEpsilonModel<ExecSpace>>(g, params_.density, params_.viscosity, params_.dt,
                                                              params_.superficial_velocity, params_.turbulence);
   line_d_ = CellView("gas.line_d", n);
+  line_inverse_pivot_ = CellView("gas.line_inverse_pivot", n);
   for (int d = 0; d < 3; ++d) {
     const int nf = g.num_faces(d);
     u_[d] = Kokkos::View<double*, memory_space>("gas.velocity", nf);
@@ -286,24 +287,44 @@ void GasSolver<ExecSpace>::apply_pressure_operator(CellView x, CellView y) const
 // (Thomas) per column of cells. M is symmetric and diagonally dominant, hence positive definite,
 // and it takes the tall direction's coupling, which a point-Jacobi leaves to the iterations, out
 // of the conditioning: the seed's 20 x 160 grid converges in a few tens of iterations.
+// M changes once per gas step, so its elimination is done once (factor_preconditioner) and each
+// CG iteration only substitutes: the per-cell recurrence is then a multiply-add chain, where the
+// elimination had two dependent divisions per cell in it.
 template <class ExecSpace>
-void GasSolver<ExecSpace>::precondition(CellView r, CellView z) const {
+void GasSolver<ExecSpace>::factor_preconditioner() {
   const GasGrid g = params_.grid;
   const auto kz = k_[2];
   const auto diag = diag_;
-  const auto cp = line_c_, dp = line_d_;
+  const auto cp = line_c_, inverse_pivot = line_inverse_pivot_;
   Kokkos::parallel_for(
-      "gas::line_preconditioner", Kokkos::RangePolicy<ExecSpace>(0, g.nx * g.ny), KOKKOS_LAMBDA(const int t) {
+      "gas::line_preconditioner_factor", Kokkos::RangePolicy<ExecSpace>(0, g.nx * g.ny), KOKKOS_LAMBDA(const int t) {
         const int i = t % g.nx, j = t / g.nx;
-        double previous_c = 0, previous_d = 0;
+        double previous_c = 0;
         for (int k = 0; k < g.nz; ++k) {
           const int cell = g.cell(i, j, k);
           const double lower = k > 0 ? -kz(g.face(2, i, j, k)) : 0.0;
           const double upper = k < g.nz - 1 ? -kz(g.face(2, i, j, k + 1)) : 0.0;
-          const double m = diag(cell) - lower * previous_c;
-          previous_c = upper / m;
-          previous_d = (r(cell) - lower * previous_d) / m;
+          const double inverse_m = 1.0 / (diag(cell) - lower * previous_c);
+          previous_c = upper * inverse_m;
           cp(cell) = previous_c;
+          inverse_pivot(cell) = inverse_m;
+        }
+      });
+}
+
+template <class ExecSpace>
+void GasSolver<ExecSpace>::precondition(CellView r, CellView z) const {
+  const GasGrid g = params_.grid;
+  const auto kz = k_[2];
+  const auto cp = line_c_, dp = line_d_, inverse_pivot = line_inverse_pivot_;
+  Kokkos::parallel_for(
+      "gas::line_preconditioner", Kokkos::RangePolicy<ExecSpace>(0, g.nx * g.ny), KOKKOS_LAMBDA(const int t) {
+        const int i = t % g.nx, j = t / g.nx;
+        double previous_d = 0;
+        for (int k = 0; k < g.nz; ++k) {
+          const int cell = g.cell(i, j, k);
+          const double lower = k > 0 ? -kz(g.face(2, i, j, k)) : 0.0;
+          previous_d = (r(cell) - lower * previous_d) * inverse_pivot(cell);
           dp(cell) = previous_d;
         }
         double next = 0;
@@ -428,6 +449,7 @@ GasStepReport GasSolver<ExecSpace>::step(CellView porosity, CellView solid_fract
   face_coefficients(solid_fraction, drag_coefficient, drag_source);
   predict_velocity();
   assemble_pressure_rhs();
+  factor_preconditioner();
   double relative = 0;
   const int iterations = solve_pressure(relative);
   correct_velocity();

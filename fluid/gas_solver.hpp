@@ -113,6 +113,7 @@ class GasSolver {
   GasStepReport measure() const;
   int solve_pressure(double& relative_residual);
   void apply_pressure_operator(CellView x, CellView y) const;
+  void factor_preconditioner();
   void precondition(CellView r, CellView z) const;
   void build_poisson_neighbors();
 
@@ -121,7 +122,7 @@ class GasSolver {
   CellView eps_, eps_prev_, p_;
   Kokkos::View<double*, memory_space> u_[3], u_hat_[3], a_[3], k_[3], grad_p_[3];
   Kokkos::View<double*, memory_space> solid_face_[3], drag_face_[3], source_face_[3], volume_factor_[3];
-  CellView rhs_, diag_, r_, z_, dir_, q_, line_c_, line_d_;
+  CellView rhs_, diag_, r_, z_, dir_, q_, line_c_, line_d_, line_inverse_pivot_;
   Kokkos::View<double* [6], memory_space> stencil_;  // face coefficients per cell: -x, +x, -y, +y, -z, +z
   Kokkos::View<int* [6], memory_space> neighbor_;    // the cell across each of them, or -1
   std::shared_ptr<KEpsilonModel<ExecSpace>> turbulence_;
