@@ -11,7 +11,10 @@ template <class ExecSpace, class Term>
 double deterministic_sum(const char* label, int n, const Term& term) {
   constexpr int block = 1024;
   const int blocks = (n + block - 1) / block;
-  Kokkos::View<double*, typename ExecSpace::memory_space> partial(std::string(label), blocks);
+  // Every block is written below: no zero-fill (on the host that was one more parallel launch per
+  // sum, and the CG takes three sums per iteration).
+  Kokkos::View<double*, typename ExecSpace::memory_space> partial(
+      Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), blocks);
   Kokkos::parallel_for(
       label, Kokkos::RangePolicy<ExecSpace>(0, blocks), KOKKOS_LAMBDA(const int b) {
         const int end = (b + 1) * block < n ? (b + 1) * block : n;
