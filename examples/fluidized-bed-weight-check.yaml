@@ -1,10 +1,13 @@
 # The check of the seed's protocol above U_mf: 6000 spheres of d_p = 1 mm poured into the seed's
-# 60 d_p width (60 x 6 x 120 d_p, periodic in y, a 21 mm bed) and settled, then gas at
-# U = 0.8 m/s on cells of 3 d_p. The bed bubbles rather than slugs, and the dynamic pressure drop
-# averaged over the second half of the gas phase carries the bed's buoyant weight: 0.978 of it
-# on 2026-12-14 (summary.json gas.pressure_drop_over_bed_weight), measured before the fix of the
-# boundary faces' control volumes (2026-12-15), which changes the bottom of the bed; the same bed
-# with the Hoelzer-Sommerfeld law after the fix: about 0.95 (see coarse-bed-pressure-curve.yaml).
+# 60 d_p width (60 x 6 x 120 d_p, periodic in y, a 15 mm bed) and settled, then gas at
+# U = 0.8 m/s on cells of 3 d_p, with the seed's Hoelzer-Sommerfeld drag. The bed bubbles rather
+# than slugs, and the dynamic pressure drop averaged over the second half of the gas phase
+# carries most of the bed's buoyant weight: about 0.95 of it (summary.json
+# gas.pressure_drop_over_bed_weight). With Ergun/Wen-Yu drag the same bed gave 0.955-0.975, the
+# floor carrying 0.023-0.03 of the weight (particles lying on the distributor under the dense
+# regions between bubbles, floor_force_over_weight) and the side walls a few 0.001. A bed this
+# shallow (14 d_p) leaves the floor's share near the issue's 3 %: the CI's check of it,
+# coarse-bed-pressure-curve.yaml, pours twice as many.
 # About 14 minutes on 2 cores.
 name: fluidized-bed-weight-check
 seed: 3

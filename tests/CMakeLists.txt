@@ -105,19 +105,19 @@ add_test(NAME cli_run_bad_sweep COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:f
          "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-sweep.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_bad_sweep"
          -DEXPECT_RC=2 "-DEXPECT_TEXT=gas.sweep.hold_time: .* is shorter than two gas steps"
          -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
-# The coarse-bed acceptance (about 20 minutes on 2 cores; OpenMP builds only, the sanitizer build
-# would take hours): the fixed bed follows Ergun, the fluidized bed carries its buoyant weight.
-# Measured (2026-12-15): 0.91 of Ergun at 0.1 and 0.2 m/s (a random bed's looser walls and top
-# at the mean porosity; a uniform lattice bed gives 0.975), 0.955 of the weight at 0.8 m/s (the
-# slugging bed rests on the floor and rubs the walls part of the time). The issue asks 3 %.
+# The coarse-bed acceptance (about 30 minutes on 2 cores; OpenMP builds only, the sanitizer build
+# would take hours): the fixed bed follows Ergun, the fluidized bed carries its buoyant weight
+# within the issue's 3 %. Measured (2026-12-15): 0.96 of Ergun at 0.1 and 0.2 m/s, 0.988 of the
+# weight at 0.8 m/s (0.977 on another trajectory); a 14 d_p bed read 0.955-0.975, its floor
+# carrying 2.3-3 % (the example's header says why the bed is 29 d_p deep).
 if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "openmp")
   add_test(NAME acceptance_coarse_bed_pressure_curve
            COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize>
                    -DCASE=${PROJECT_SOURCE_DIR}/examples/coarse-bed-pressure-curve.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/acceptance_coarse_bed
-                   -DWEIGHT_LO=0.93 -DWEIGHT_HI=1.03 -DLAW_LO=0.88 -DLAW_HI=1.0
+                   -DWEIGHT_LO=0.97 -DWEIGHT_HI=1.03 -DLAW_LO=0.9 -DLAW_HI=1.0
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/coarse_bed_acceptance.cmake")
-  set_tests_properties(acceptance_coarse_bed_pressure_curve PROPERTIES PROCESSORS 2 TIMEOUT 2700 LABELS acceptance)
+  set_tests_properties(acceptance_coarse_bed_pressure_curve PROPERTIES PROCESSORS 2 TIMEOUT 4500 LABELS acceptance)
 endif()
 add_test(NAME cli_run_missing_case COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
          "-DARGS=run;no-such-case.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_missing"
