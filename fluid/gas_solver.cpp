@@ -290,6 +290,16 @@ void GasSolver<ExecSpace>::apply_pressure_operator(CellView x, CellView y) const
 // M changes once per gas step, so its elimination is done once (factor_preconditioner) and each
 // CG iteration only substitutes: the per-cell recurrence is then a multiply-add chain, where the
 // elimination had two dependent divisions per cell in it.
+namespace gas_detail {
+// The preconditioner's coupling between cells k - 1 and k of the z-line (i, j): minus the
+// coefficient of the face between them; none below the first cell or above the last.
+template <class FaceView>
+KOKKOS_INLINE_FUNCTION double z_line_coupling(const GasGrid& g, const FaceView& kz, int i, int j, int k) {
+  return k > 0 && k < g.nz ? -kz(g.face(2, i, j, k)) : 0.0;
+}
+}  // namespace gas_detail
+using gas_detail::z_line_coupling;
+
 template <class ExecSpace>
 void GasSolver<ExecSpace>::factor_preconditioner() {
   const GasGrid g = params_.grid;
@@ -302,10 +312,8 @@ void GasSolver<ExecSpace>::factor_preconditioner() {
         double previous_c = 0;
         for (int k = 0; k < g.nz; ++k) {
           const int cell = g.cell(i, j, k);
-          const double lower = k > 0 ? -kz(g.face(2, i, j, k)) : 0.0;
-          const double upper = k < g.nz - 1 ? -kz(g.face(2, i, j, k + 1)) : 0.0;
-          const double inverse_m = 1.0 / (diag(cell) - lower * previous_c);
-          previous_c = upper * inverse_m;
+          const double inverse_m = 1.0 / (diag(cell) - z_line_coupling(g, kz, i, j, k) * previous_c);
+          previous_c = z_line_coupling(g, kz, i, j, k + 1) * inverse_m;
           cp(cell) = previous_c;
           inverse_pivot(cell) = inverse_m;
         }
@@ -323,8 +331,7 @@ void GasSolver<ExecSpace>::precondition(CellView r, CellView z) const {
         double previous_d = 0;
         for (int k = 0; k < g.nz; ++k) {
           const int cell = g.cell(i, j, k);
-          const double lower = k > 0 ? -kz(g.face(2, i, j, k)) : 0.0;
-          previous_d = (r(cell) - lower * previous_d) * inverse_pivot(cell);
+          previous_d = (r(cell) - z_line_coupling(g, kz, i, j, k) * previous_d) * inverse_pivot(cell);
           dp(cell) = previous_d;
         }
         double next = 0;

@@ -141,21 +141,22 @@ void ParticleGasCoupling<ExecSpace>::locate(const ParticleState<memory_space>& p
         const int j0 = g.periodic_y ? wrap_index((c.y - rb - g.lo.y) / g.h.y, g.ny)
                                     : clamp_index((c.y - rb - g.lo.y) / g.h.y, 0, g.ny > 1 ? g.ny - 2 : 0);
         int count[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+        // The cell index of a point along x and z, for the samples and the bounding box alike.
+        const auto cell_x = [&](double t) { return clamp_index((t - g.lo.x) / g.h.x, 0, g.nx - 1); };
+        const auto cell_z = [&](double t) { return clamp_index((t - g.lo.z) / g.h.z, 0, g.nz - 1); };
         // A particle whose bounding box maps to one cell index along every axis puts all its
         // samples in that cell (the index of a coordinate is monotonic in it, and every sample
         // lies within the bounding radius, widened here past round-off): the same counts without
         // the samples. Most particles are a third of a cell wide, so this is most of them.
         const double reach = rb * (1 + 1e-12);
-        const int ix = clamp_index((c.x - reach - g.lo.x) / g.h.x, 0, g.nx - 1);
-        const int iz = clamp_index((c.z - reach - g.lo.z) / g.h.z, 0, g.nz - 1);
-        const bool one_cell = g.ny == 1 && ix == clamp_index((c.x + reach - g.lo.x) / g.h.x, 0, g.nx - 1) &&
-                              iz == clamp_index((c.z + reach - g.lo.z) / g.h.z, 0, g.nz - 1);
+        const int ix = cell_x(c.x - reach), iz = cell_z(c.z - reach);
+        const bool one_cell = g.ny == 1 && ix == cell_x(c.x + reach) && iz == cell_z(c.z + reach);
         if (one_cell) count[(ix > i0 ? 1 : 0) + 4 * (iz > k0 ? 1 : 0)] = num_samples;
-        for (int k = 0; k < (one_cell ? 0 : num_samples); ++k) {
+        for (int k = 0; k < num_samples && !one_cell; ++k) {
           const Vec3 local{s.semi_axes.x * samples(k, 0), s.semi_axes.y * samples(k, 1), s.semi_axes.z * samples(k, 2)};
           const Vec3 x = c + R * local;
-          const int sx = clamp_index((x.x - g.lo.x) / g.h.x, 0, g.nx - 1) - i0;
-          const int sz = clamp_index((x.z - g.lo.z) / g.h.z, 0, g.nz - 1) - k0;
+          const int sx = cell_x(x.x) - i0;
+          const int sz = cell_z(x.z) - k0;
           int sy = 0;
           if (g.ny > 1) {
             const int j = g.periodic_y ? wrap_index((x.y - g.lo.y) / g.h.y, g.ny)
