@@ -1,6 +1,7 @@
 #pragma once
 // Unit quaternions (w, x, y, z) for body-to-space rotations. q and -q are the same rotation.
 #include "core/mat3.hpp"
+#include "core/small_angle.hpp"
 
 namespace fluidize {
 
@@ -21,8 +22,8 @@ KOKKOS_INLINE_FUNCTION Quat conjugate(Quat q) { return {q.w, -q.x, -q.y, -q.z}; 
 
 // Rotation by angle about a unit axis.
 KOKKOS_INLINE_FUNCTION Quat axis_angle(Vec3 axis, double angle) {
-  const double s = kx::sin(0.5 * angle);
-  return {kx::cos(0.5 * angle), s * axis.x, s * axis.y, s * axis.z};
+  const SinCos half = small_angle_sincos(0.5 * angle);
+  return {half.cos, half.sin * axis.x, half.sin * axis.y, half.sin * axis.z};
 }
 
 KOKKOS_INLINE_FUNCTION Mat3 rotation_matrix(Quat q) {

@@ -15,14 +15,15 @@ namespace fluidize {
 // Turns the body by `angle` about its own axis k: q <- q (cos angle/2, sin angle/2 e_k). A vector
 // fixed in space, seen from the body, turns the other way: l_body rotates by -angle about e_k.
 KOKKOS_INLINE_FUNCTION void turn_about_body_axis(Quat& q, Vec3& l_body, int k, double angle) {
-  const double s = kx::sin(0.5 * angle);
+  const SinCos half = small_angle_sincos(0.5 * angle);
   Vec3 axis;
-  axis[k] = s;
-  q = q * Quat{kx::cos(0.5 * angle), axis.x, axis.y, axis.z};
+  axis[k] = half.sin;
+  q = q * Quat{half.cos, axis.x, axis.y, axis.z};
   const int a = (k + 1) % 3;
   const int b = (k + 2) % 3;
-  const double c = kx::cos(angle);
-  const double sn = kx::sin(angle);
+  const SinCos full = small_angle_sincos(angle);
+  const double c = full.cos;
+  const double sn = full.sin;
   const double la = l_body[a];
   const double lb = l_body[b];
   l_body[a] = c * la + sn * lb;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/shape.hpp"
+#include "core/small_angle.hpp"
 #include "kernels/rigid_rotation.hpp"
 #include "tests/test_harness.hpp"
 
@@ -207,6 +208,29 @@ TEST(RigidRotation, SymmetricTopPrecessesAboutLAtLOverI1) {
   EXPECT_GT(error[0] / error[1], 3.5);
   std::printf("symmetric top (alpha = 2), Omega t = 10 rad: axis error %.3e (dt), %.3e (dt/2)\n", error[0],
               error[1]);
+}
+
+// The step-angle sin/cos polynomial against libm: within 2 ulp over its range, and libm itself
+// beyond 0.1 rad (where the polynomial's truncation would show).
+TEST(RigidRotation, SmallAngleSinCosMatchesLibm) {
+  double worst_ulp = 0;
+  for (int k = -20000; k <= 20000; ++k) {
+    const double x = 0.1 * k / 20000.0 * (1 - 1e-12) + 1e-9 * ((k * 7919) % 13);
+    const fluidize::SinCos sc = fluidize::small_angle_sincos(x);
+    const double s = std::sin(x), c = std::cos(x);
+    if (s != 0) worst_ulp = std::max(worst_ulp, std::fabs(sc.sin - s) / std::fabs(std::nextafter(s, 2 * s) - s));
+    worst_ulp = std::max(worst_ulp, std::fabs(sc.cos - c) / std::fabs(std::nextafter(c, 0.0) - c));
+  }
+  EXPECT_LE(worst_ulp, 2.0);
+  for (double x : {0.1, -0.1, 0.5, 3.0, -40.0}) {
+    const fluidize::SinCos sc = fluidize::small_angle_sincos(x);
+    EXPECT_EQ(sc.sin, std::sin(x));
+    EXPECT_EQ(sc.cos, std::cos(x));
+  }
+  const fluidize::SinCos zero = fluidize::small_angle_sincos(0.0);
+  EXPECT_EQ(zero.sin, 0.0);
+  EXPECT_EQ(zero.cos, 1.0);
+  std::printf("small-angle sincos: worst %.2f ulp against libm on |x| < 0.1\n", worst_ulp);
 }
 
 }  // namespace

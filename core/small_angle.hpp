@@ -1,0 +1,26 @@
+#pragma once
+// sin and cos of the angles one time step turns a particle by (|x| ~ 1e-5..1e-2 rad): a Taylor
+// polynomial below 0.1 rad, whose truncation error (x^11/11!, x^12/12!) is under 1e-18 of the
+// result, so it agrees with libm to rounding; libm above. libm's sincos was a twentieth of a
+// sphere step and the spheroid rotation calls it ten times per particle.
+#include "core/kokkos_compat.hpp"
+
+namespace fluidize {
+
+struct SinCos {
+  double sin = 0, cos = 1;
+};
+
+KOKKOS_INLINE_FUNCTION SinCos small_angle_sincos(double x) {
+  if (!(kx::fabs(x) < 0.1)) return {kx::sin(x), kx::cos(x)};
+  const double x2 = x * x;
+  // Horner in x^2 with the coefficients folded at compile time (a division per term would cost
+  // more than libm).
+  constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880, s11 = -1.0 / 39916800;
+  constexpr double c2 = -1.0 / 2, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800;
+  const double s = x + x * x2 * (s3 + x2 * (s5 + x2 * (s7 + x2 * (s9 + x2 * s11))));
+  const double c = 1 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * (c8 + x2 * c10))));
+  return {s, c};
+}
+
+}  // namespace fluidize
