@@ -18,6 +18,9 @@ if(FLUIDIZE_CUDA)
   endif()
 else()
   target_compile_options(fluidize_options INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wpedantic)
+  # Nothing reads errno: without this every sqrt carries a branch to libm for negative input, and
+  # the contact lanes' square roots (core/lanes.hpp) cannot share SIMD registers.
+  target_compile_options(fluidize_options INTERFACE -fno-math-errno)
   if(FLUIDIZE_WERROR)
     target_compile_options(fluidize_options INTERFACE -Werror)
   endif()

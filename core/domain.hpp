@@ -26,11 +26,12 @@ struct Box {
 
   // Position wrapped into [lo.y, hi.y) when periodic.
   KOKKOS_INLINE_FUNCTION Vec3 wrap(Vec3 p) const {
-    if (periodic_y) {
+    // Almost every position is inside already, and the division below was most of a drift.
+    if (periodic_y && !(p.y >= lo.y && p.y < hi.y)) {
       const double ly = hi.y - lo.y;
       // floor, not a loop: a non-finite position must not hang (the run's guard reports it).
       p.y -= ly * kx::floor((p.y - lo.y) / ly);
-      if (p.y >= hi.y) p.y = lo.y;  // round-off of the line above
+      if (p.y >= hi.y || p.y < lo.y) p.y = lo.y;  // round-off of the line above
     }
     return p;
   }

@@ -36,3 +36,13 @@ KOKKOS_INLINE_FUNCTION double abs(double x) { return fabs(x); }
 #endif
 
 }  // namespace fluidize::kx
+
+namespace fluidize {
+
+// fmax / fmin for a first argument that is never NaN; like them, the result is a when b is NaN.
+// One maxsd / minsd: on x86-64 fmax and fmin are libm calls, and they sat in the Newton loop's
+// brackets and in every contact's force clip.
+KOKKOS_FORCEINLINE_FUNCTION double max_with(double a, double b) { return b > a ? b : a; }
+KOKKOS_FORCEINLINE_FUNCTION double min_with(double a, double b) { return b < a ? b : a; }
+
+}  // namespace fluidize

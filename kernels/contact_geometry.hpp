@@ -117,8 +117,8 @@ KOKKOS_INLINE_FUNCTION bool proves_separation(const CurvePoint& p) { return p.s 
 struct RootBrackets {
   double lo_i = 0, hi_i = 1, lo_j = 0, hi_j = 1;
   KOKKOS_INLINE_FUNCTION void narrow(const CurvePoint& p) {
-    if (p.g_i > 0) lo_i = kx::fmax(lo_i, p.s); else hi_i = kx::fmin(hi_i, p.s);
-    if (p.g_j < 0) lo_j = kx::fmax(lo_j, p.s); else hi_j = kx::fmin(hi_j, p.s);
+    if (p.g_i > 0) lo_i = max_with(lo_i, p.s); else hi_i = min_with(hi_i, p.s);
+    if (p.g_j < 0) lo_j = max_with(lo_j, p.s); else hi_j = min_with(hi_j, p.s);
   }
 };
 
@@ -239,7 +239,7 @@ KOKKOS_INLINE_FUNCTION ContactGeometry detect_contact(Vec3 r, const EllipsoidFra
   if (st.separated || proves_separation(p) || p.g_j >= 0) return c;  // F_j(P_i) >= 0: not touching
 
   const Vec3 Pi = p.x;
-  brackets.lo_j = kx::fmax(brackets.lo_j, p.s);  // g_j(s_i) < 0 was just established
+  brackets.lo_j = max_with(brackets.lo_j, p.s);  // g_j(s_i) < 0 was just established
   // The previous step's s_j is usually a Newton step or two from the new root, where s_i is
   // several away.
   if (warm_s_j > brackets.lo_j && warm_s_j < brackets.hi_j) {

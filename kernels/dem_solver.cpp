@@ -87,6 +87,12 @@ struct PairRecord {
 // (0, 1) (-1: cold start; 0: a sphere pair's unused roots) stay as they are.
 KOKKOS_INLINE_FUNCTION double mirrored_root(double s) { return (s > 0 && s < 1) ? 1 - s : s; }
 
+// v + dt/2 f/m, the half kick of velocity Verlet.
+KOKKOS_FORCEINLINE_FUNCTION Vec3 half_kick(Vec3 v, Vec3 f, double half_dt, double mass) {
+  const double inv_m = 1.0 / mass;
+  return v + (half_dt * inv_m) * f;
+}
+
 KOKKOS_INLINE_FUNCTION double effective_mass(const Shape& si, const Shape& sj) {
   return si.mass * sj.mass / (si.mass + sj.mass);
 }
@@ -139,27 +145,21 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
 
 template <class ExecSpace>
 void DemSolver<ExecSpace>::update_shape_frames() {
-  auto A = shape_A_;
-  auto Q = shape_Q_;
-  auto w = angular_velocity_;
+  const OrientationFrames<memory_space> frames = orientation_frames();
   auto q = particles_.quaternion;
   auto L = particles_.angular_momentum;
   auto shape = particles_.shape;
   auto table = shapes_.device;
+  Kokkos::parallel_for(
+      "dem::shape_frames", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()),
+      KOKKOS_LAMBDA(const int i) { frames.store(i, load_quat(q, i), load3(L, i), table(shape(i))); });
+}
+
+template <class ExecSpace>
+OrientationFrames<typename ExecSpace::memory_space> DemSolver<ExecSpace>::orientation_frames() const {
   // The closed-form sphere kernel reads no frames, and the wall contacts build theirs from the
   // same quaternion when a sphere is near a wall.
-  const bool store_frames = !closed_form_spheres_;
-  Kokkos::parallel_for(
-      "dem::shape_frames", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()), KOKKOS_LAMBDA(const int i) {
-        const Shape& s = table(shape(i));
-        const Quat qi = load_quat(q, i);
-        if (store_frames) {
-          const EllipsoidFrame f = ellipsoid_frame(qi, s.semi_axes);
-          store_symmetric(A, i, f.A);
-          store_symmetric(Q, i, f.Q);
-        }
-        store3(w, i, angular_velocity_space(qi, load3(L, i), s.inertia));
-      });
+  return {shape_A_, shape_Q_, angular_velocity_, !closed_form_spheres_};
 }
 
 template <class ExecSpace>
@@ -179,55 +179,44 @@ void DemSolver<ExecSpace>::initialize() {
   update_shape_frames();
   rebuild_pairs_if_needed(true);
   compute_pair_forces();
-  gather_forces_and_walls();
+  gather_forces_and_walls(false);
 }
 
 template <class ExecSpace>
 void DemSolver<ExecSpace>::step() {
-  kick_half();
-  drift();
+  kick_and_drift();
   rebuild_pairs_if_needed(false);
   compute_pair_forces();
-  gather_forces_and_walls();
-  kick_half();
+  gather_forces_and_walls(true);
   ++step_;
   time_ = static_cast<double>(step_) * params_.dt;
 }
 
+// The first half of velocity Verlet for one particle after the other: half kick, drift and free
+// rotation, and the frames the force evaluation reads, in one pass over the particles.
 template <class ExecSpace>
-void DemSolver<ExecSpace>::kick_half() {
+void DemSolver<ExecSpace>::kick_and_drift() {
   PhaseTimer<ExecSpace> t(timers_.integration);
-  const double half_dt = 0.5 * params_.dt;
+  const double dt = params_.dt;
+  const double half_dt = 0.5 * dt;
+  const Box box = params_.box;
+  const OrientationFrames<memory_space> frames = orientation_frames();
+  auto x = particles_.position;
   auto v = particles_.velocity;
+  auto q = particles_.quaternion;
   auto L = particles_.angular_momentum;
   auto f = particles_.force;
   auto torque = particles_.torque;
   auto shape = particles_.shape;
   auto table = shapes_.device;
   Kokkos::parallel_for(
-      "dem::kick", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()), KOKKOS_LAMBDA(const int i) {
-        const double inv_m = 1.0 / table(shape(i)).mass;
-        store3(v, i, load3(v, i) + (half_dt * inv_m) * load3(f, i));
-        store3(L, i, load3(L, i) + half_dt * load3(torque, i));
-      });
-}
-
-template <class ExecSpace>
-void DemSolver<ExecSpace>::drift() {
-  PhaseTimer<ExecSpace> t(timers_.integration);
-  const double dt = params_.dt;
-  const Box box = params_.box;
-  auto x = particles_.position;
-  auto v = particles_.velocity;
-  auto q = particles_.quaternion;
-  auto L = particles_.angular_momentum;
-  auto shape = particles_.shape;
-  auto table = shapes_.device;
-  Kokkos::parallel_for(
-      "dem::drift", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()), KOKKOS_LAMBDA(const int i) {
-        store3(x, i, box.wrap(load3(x, i) + dt * load3(v, i)));
+      "dem::kick_and_drift", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()), KOKKOS_LAMBDA(const int i) {
         const Shape& s = table(shape(i));
-        const Vec3 Li = load3(L, i);
+        const Vec3 vi = half_kick(load3(v, i), load3(f, i), half_dt, s.mass);
+        const Vec3 Li = load3(L, i) + half_dt * load3(torque, i);
+        store3(v, i, vi);
+        store3(L, i, Li);
+        store3(x, i, box.wrap(load3(x, i) + dt * vi));
         Quat qi = load_quat(q, i);
         if (is_sphere(s)) {
           // Isotropic inertia: free rotation is a uniform turn about L, one rotation (and one
@@ -237,9 +226,10 @@ void DemSolver<ExecSpace>::drift() {
         } else {
           qi = rotate_free(qi, Li, s.inertia, dt);
         }
-        store_quat(q, i, normalized(qi));
+        qi = normalized(qi);
+        store_quat(q, i, qi);
+        frames.store(i, qi, Li, s);
       });
-  update_shape_frames();
 }
 
 template <class ExecSpace>
@@ -383,7 +373,7 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
           // The GP roots of a sphere contact are never solved for: the history keeps them at 0.
           record.warm(p, 0) = record.warm(p, 1) = 0;
           record.touching(p) = 1;
-          record.overlap_ratio(p) = overlap / kx::fmin(si.equivalent_diameter, sj.equivalent_diameter);
+          record.overlap_ratio(p) = overlap / min_with(si.equivalent_diameter, sj.equivalent_diameter);
           store3(record.force, p, load.force_i);
           store3(record.torque_i, p, load.torque_i);
           store3(record.torque_j, p, load.torque_j);
@@ -472,7 +462,7 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
           record.warm(p, 0) = g.s_i;
           record.warm(p, 1) = g.s_j;
           record.touching(p) = 1;
-          record.overlap_ratio(p) = g.overlap / kx::fmin(si.equivalent_diameter, sj.equivalent_diameter);
+          record.overlap_ratio(p) = g.overlap / min_with(si.equivalent_diameter, sj.equivalent_diameter);
           Vec3 spring = load3(record.tangential, p);
           const PairLoad load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, effective_mass(si, sj),
                                              load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
@@ -508,9 +498,11 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   deep_overlaps_ += packed_flags >> 32;
 }
 
+// With finish_kick, each particle's second half kick follows its force sum in the same pass.
 template <class ExecSpace>
-void DemSolver<ExecSpace>::gather_forces_and_walls() {
+void DemSolver<ExecSpace>::gather_forces_and_walls(bool finish_kick) {
   PhaseTimer<ExecSpace> t(timers_.forces);
+  const double half_dt = 0.5 * params_.dt;
   const WallSet walls = make_walls(params_.box);
   const Vec3 g = params_.gravity;
   const double dt = params_.dt;
@@ -526,6 +518,7 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
   auto v = particles_.velocity;
   auto f = particles_.force;
   auto torque = particles_.torque;
+  auto L = particles_.angular_momentum;
   auto shape = particles_.shape;
   auto table = shapes_.device;
   auto wall_history = wall_history_;
@@ -587,7 +580,7 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
               from_wall += r.force_i;
               ti += cross(wc.point, r.force_i) + r.rolling_torque_i;
               ++touching_walls;
-              worst = kx::fmax(worst, wc.overlap / s.equivalent_diameter);
+              worst = max_with(worst, wc.overlap / s.equivalent_diameter);
             }
             if (wall_cohesion) {
               const VdwWallResult attraction = van_der_waals_wall(vdw, wc, s.semi_axes);
@@ -598,7 +591,10 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
           fi += from_wall;
           walls_z += from_wall.z;
           if (w == wall_z_lo) floor_z = from_wall.z;
-          for (int k = 0; k < 3; ++k) wall_history(i, w, k) = updated[k];
+          // Written only when it changes: most particles touch no wall, and rewriting their zeros
+          // was a fifth of the gather's memory traffic.
+          if (updated.x != history.x || updated.y != history.y || updated.z != history.z)
+            for (int k = 0; k < 3; ++k) wall_history(i, w, k) = updated[k];
         }
         wall_touching(i) = touching_walls;
         wall_overlap_ratio(i) = worst;
@@ -606,6 +602,10 @@ void DemSolver<ExecSpace>::gather_forces_and_walls() {
         wall_force_z(i, 1) = walls_z;
         store3(f, i, fi);
         store3(torque, i, ti);
+        if (finish_kick) {
+          store3(v, i, half_kick(load3(v, i), fi, half_dt, s.mass));
+          store3(L, i, load3(L, i) + half_dt * ti);
+        }
       });
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The DEM time step for spheroids, reading like the physics:
-//   kick (half) -> drift (positions, free rotation) -> bin (rebuild the pair list on the skin
+//   kick (half) + drift (positions, free rotation) -> bin (rebuild the pair list on the skin
 //   criterion, carrying contact history) -> detect + contact forces per pair -> walls + gather
-//   per particle in a fixed order -> kick (half).
+//   per particle in a fixed order + kick (half).
 // Each pair is computed once into a pair buffer and summed per particle without atomics, so the
 // same input gives bitwise the same result on any thread count.
 #include <Kokkos_Core.hpp>
@@ -15,6 +15,7 @@
 #include "kernels/contact_normal.hpp"
 #include "kernels/hertz_mindlin.hpp"
 #include "kernels/neighbor_list.hpp"
+#include "kernels/orientation_frames.hpp"
 #include "kernels/step_timers.hpp"
 #include "kernels/van_der_waals.hpp"
 
@@ -123,8 +124,7 @@ class DemSolver {
 
   // The phases of step(), public only because nvcc allows no device lambda in a private
   // member function; call step() rather than these.
-  void kick_half();
-  void drift();
+  void kick_and_drift();
   void rebuild_pairs_if_needed(bool force_rebuild);
   // old_index: after reorder_particles, the map new index -> index the current list knows.
   void rebuild_pairs(View<const double* [3]> from_positions, View<const int*> old_index = {});
@@ -132,9 +132,10 @@ class DemSolver {
   void compute_pair_forces();
   void compute_sphere_pair_forces();
   void compute_ellipsoid_pair_forces();
-  void gather_forces_and_walls();
+  void gather_forces_and_walls(bool finish_kick);
   void update_bounding_radii();
   void update_shape_frames();
+  OrientationFrames<memory_space> orientation_frames() const;
 
  private:
 

@@ -56,7 +56,7 @@ struct HertzMindlin {
     // (tests/test_hertz_mindlin.cpp).
     const double v_n = dot(v_rel, n);
     const double gamma_n = normal_damping * kx::sqrt(8 * effective_mass * effective_modulus * sqrt_r_delta);
-    const double f_n = kx::fmax(elastic - gamma_n * v_n, 0.0);
+    const double f_n = max_with(0.0, elastic - gamma_n * v_n);
     out.normal_force = f_n;
 
     // Tangential: the Mindlin stick range and the Coulomb limit scale with the elastic |f_cn|, as in

@@ -7,8 +7,8 @@ namespace fluidize {
 struct StepTimers {
   double broad_phase = 0;   // skin check, binning, pair list, history remap
   double narrow_phase = 0;  // contact detection + pair contact law
-  double forces = 0;        // walls and the per-particle gather
-  double integration = 0;   // kicks and drift
+  double forces = 0;        // walls, the per-particle gather and the second half kick
+  double integration = 0;   // first half kick, drift, free rotation and frames
 
   double total() const { return broad_phase + narrow_phase + forces + integration; }
 };
