@@ -14,7 +14,7 @@ std::vector<int> to_int(const std::vector<long long>& v) { return {v.begin(), v.
 
 // 2: two narrow-phase warm-start roots per contact (1 had only s_i).
 // 3: the van der Waals gap solve's warm-start normal per pair.
-constexpr long long checkpoint_format = 3;
+constexpr long long checkpoint_format = 4;
 
 Checkpoint to_checkpoint(const DemHostState& s) {
   Checkpoint c;
@@ -33,6 +33,7 @@ Checkpoint to_checkpoint(const DemHostState& s) {
   c.real_arrays["force"] = s.force;
   c.real_arrays["torque"] = s.torque;
   c.real_arrays["reference_position"] = s.reference_position;
+  c.real_arrays["reference_quaternion"] = s.reference_quaternion;
   c.int_arrays["history_first_id"] = s.history_first_id;
   c.int_arrays["history_second_id"] = s.history_second_id;
   c.real_arrays["history_tangential"] = s.history_tangential;
@@ -73,13 +74,17 @@ DemHostState from_checkpoint(const Checkpoint& c) {
   } else {  // no cohesion history: the gap solves start cold
     s.history_vdw_normal.assign(3 * s.history_first_id.size(), 0.0);
   }
+  // Before format 4 the list had no orientation reference: the restart takes the current one
+  // (a valid list, not the interrupted run's bits).
+  if (format >= 4) s.reference_quaternion = checkpoint_entry(c.real_arrays, "reference_quaternion");
   if (format == 1) {  // only s_i was kept: the s_j solve starts cold
     std::vector<double> both;
     for (double w : s.history_warm_start) both.insert(both.end(), {w, -1.0});
     s.history_warm_start = both;
   }
   const std::size_t n = s.id.size();
-  if (s.position.size() != 3 * n || s.quaternion.size() != 4 * n || s.shape.size() != n)
+  if (s.position.size() != 3 * n || s.quaternion.size() != 4 * n || s.shape.size() != n ||
+      (!s.reference_quaternion.empty() && s.reference_quaternion.size() != 4 * n))
     throw std::runtime_error("checkpoint: particle arrays disagree in length");
   if (s.history_second_id.size() != s.history_first_id.size() ||
       s.history_tangential.size() != 3 * s.history_first_id.size() ||

@@ -117,6 +117,7 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
   if (!(params.skin > 0)) throw std::invalid_argument("Verlet skin must be positive");
   const int n = particles_.size();
   bounding_radius_ = View<double*>("bounding_radius", n);
+  sweep_radius_ = View<double*>("sweep_radius", n);
   wall_history_ = View<double* [wall_count][3]>("wall_history", n);
   wall_touching_ = View<int*>("wall_touching", n);
   wall_overlap_ratio_ = View<double*>("wall_overlap_ratio", n);
@@ -156,6 +157,19 @@ void DemSolver<ExecSpace>::update_shape_frames() {
 }
 
 template <class ExecSpace>
+Kokkos::View<double* [6], typename ExecSpace::memory_space> DemSolver<ExecSpace>::support_matrices(
+    View<const double* [4]> orientation) const {
+  View<double* [6]> support(Kokkos::view_alloc(Kokkos::WithoutInitializing, "support_matrices"), particles_.size());
+  auto shape = particles_.shape;
+  auto table = shapes_.device;
+  Kokkos::parallel_for(
+      "dem::support_matrices", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()), KOKKOS_LAMBDA(const int i) {
+        store_symmetric(support, i, ellipsoid_frame(load_quat(orientation, i), table(shape(i)).semi_axes).Q);
+      });
+  return support;
+}
+
+template <class ExecSpace>
 OrientationFrames<typename ExecSpace::memory_space> DemSolver<ExecSpace>::orientation_frames() const {
   // The closed-form sphere kernel reads no frames, and the wall contacts build theirs from the
   // same quaternion when a sphere is near a wall.
@@ -165,13 +179,25 @@ OrientationFrames<typename ExecSpace::memory_space> DemSolver<ExecSpace>::orient
 template <class ExecSpace>
 void DemSolver<ExecSpace>::update_bounding_radii() {
   auto radius = bounding_radius_;
+  auto sweep = sweep_radius_;
   auto shape = particles_.shape;
   auto table = shapes_.device;
   // Half the van der Waals range on each side: the list then holds every pair within h_max.
   const double reach = params_.vdw.hamaker > 0 ? 0.5 * params_.vdw.h_max : 0.0;
   Kokkos::parallel_for(
-      "dem::bounding_radius", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()),
-      KOKKOS_LAMBDA(const int i) { radius(i) = table(shape(i)).bounding_radius + reach; });
+      "dem::bounding_radius", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()), KOKKOS_LAMBDA(const int i) {
+        const Shape& s = table(shape(i));
+        radius(i) = s.bounding_radius + reach;
+        sweep(i) = is_sphere(s) ? 0.0 : s.bounding_radius;
+      });
+}
+
+template <class ExecSpace>
+CandidateShapes<typename ExecSpace::memory_space> DemSolver<ExecSpace>::candidate_shapes() const {
+  // Closed-form sphere systems store no shape matrices, and their bounding spheres are exact.
+  if (closed_form_spheres_) return {};
+  const double range = params_.vdw.hamaker > 0 && params_.vdw.h_max > 0 ? params_.vdw.h_max : 0.0;
+  return {shape_Q_, particles_.quaternion, sweep_radius_, range};
 }
 
 template <class ExecSpace>
@@ -235,17 +261,18 @@ void DemSolver<ExecSpace>::kick_and_drift() {
 template <class ExecSpace>
 void DemSolver<ExecSpace>::rebuild_pairs_if_needed(bool force_rebuild) {
   PhaseTimer<ExecSpace> t(timers_.broad_phase);
-  if (!force_rebuild && list_.num_particles() == particles_.size() && !list_.needs_rebuild(particles_.position))
+  if (!force_rebuild && list_.num_particles() == particles_.size() &&
+      !list_.needs_rebuild(particles_.position, particles_.quaternion))
     return;
   if (!params_.spatial_sort) {
-    rebuild_pairs(particles_.position);
+    rebuild_pairs(particles_.position, candidate_shapes());
     return;
   }
   // The grid of the list build itself (its cells are the pair cutoff wide).
   const CellGrid grid = make_cell_grid(params_.box, 2 * max_bounding_radius_ + params_.skin, particles_.size());
   const View<int*> old_index = order_by_cell<ExecSpace>(particles_.position, grid);
   reorder_particles(old_index);
-  rebuild_pairs(particles_.position, old_index);
+  rebuild_pairs(particles_.position, candidate_shapes(), old_index);
 }
 
 template <class ExecSpace>
@@ -270,7 +297,8 @@ void DemSolver<ExecSpace>::reorder_particles(View<const int*> old_index) {
 }
 
 template <class ExecSpace>
-void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions, View<const int*> old_index) {
+void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions,
+                                         const CandidateShapes<memory_space>& shapes, View<const int*> old_index) {
   // Keep the old list and its history so touching pairs carry their tangential spring. After a
   // reorder, old_index maps the particles to the indices the old list knew them by; a pair the
   // old half list held as (j, i) has its history seen from the other side.
@@ -281,7 +309,7 @@ void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions,
   const auto old_vdw_normal = pair_vdw_normal_;
   const bool had_list = list_.num_particles() == particles_.size() && old_offsets.extent(0) > 0;
 
-  list_.build(from_positions, bounding_radius_, params_.box, params_.skin);
+  list_.build(from_positions, bounding_radius_, params_.box, params_.skin, shapes);
   const int np = list_.num_pairs();
   pair_force_ = View<double* [3]>("pair_force", np);
   pair_torque_i_ = View<double* [3]>("pair_torque_i", np);

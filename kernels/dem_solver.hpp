@@ -80,6 +80,7 @@ struct DemHostState {
   std::vector<int> shape;
   std::vector<double> position, velocity, quaternion, angular_momentum, force, torque;
   std::vector<double> reference_position;  // positions at the last pair-list build
+  std::vector<double> reference_quaternion;  // orientations then (lists pruned by shape), else empty
   std::vector<long long> history_first_id, history_second_id;  // one entry per touching pair
   std::vector<double> history_tangential;  // 3 per entry
   std::vector<double> history_warm_start;  // 2 per entry (s_i, s_j)
@@ -127,7 +128,12 @@ class DemSolver {
   void kick_and_drift();
   void rebuild_pairs_if_needed(bool force_rebuild);
   // old_index: after reorder_particles, the map new index -> index the current list knows.
-  void rebuild_pairs(View<const double* [3]> from_positions, View<const int*> old_index = {});
+  // shapes: what the list prunes with (candidate_shapes(), or a restart's reference state).
+  void rebuild_pairs(View<const double* [3]> from_positions, const CandidateShapes<memory_space>& shapes,
+                     View<const int*> old_index = {});
+  CandidateShapes<memory_space> candidate_shapes() const;
+  // Q = A^-1 of every particle at the given orientations.
+  View<double* [6]> support_matrices(View<const double* [4]> orientation) const;
   void reorder_particles(View<const int*> old_index);
   void compute_pair_forces();
   void compute_sphere_pair_forces();
@@ -148,6 +154,7 @@ class DemSolver {
   View<SpherePair*> sphere_pairs_;  // closed-form spheres: per (shape_i, shape_j)
   NeighborList<ExecSpace> list_;
   View<double*> bounding_radius_;
+  View<double*> sweep_radius_;  // largest semi-axis, 0 for spheres: how far a turn moves the surface
   double max_bounding_radius_ = 0;  // over the shapes, with the van der Waals reach
   // Shape matrices A = R diag(a^-2..) R^T and Q = A^-1 per particle, computed once per step
   // rather than once per pair (not kept up to date for closed-form spheres).

@@ -72,6 +72,7 @@ DemHostState DemSolver<ExecSpace>::export_state() const {
   s.force = to_host_vector(particles_.force);
   s.torque = to_host_vector(particles_.torque);
   s.reference_position = to_host_vector(list_.reference_position());
+  if (list_.reference_orientation().extent(0) > 0) s.reference_quaternion = to_host_vector(list_.reference_orientation());
   s.wall_history = to_host_vector(wall_history_);
   s.iteration_cap_hits = iteration_cap_hits_;
   s.deep_overlaps = deep_overlaps_;
@@ -139,7 +140,15 @@ void DemSolver<ExecSpace>::restart_from(const DemHostState& s) {
   // interrupted run had, and the skin criterion fires at the same step.
   View<double* [3]> reference("reference_position", n);
   from_host_vector(reference, s.reference_position, "reference_position");
-  rebuild_pairs(reference);
+  CandidateShapes<memory_space> shapes = candidate_shapes();
+  if (shapes.enabled() && !s.reference_quaternion.empty()) {
+    // The shapes as they were at that build: the same pruned list, the same rebuild step.
+    View<double* [4]> orientation("reference_quaternion", n);
+    from_host_vector(orientation, s.reference_quaternion, "reference_quaternion");
+    shapes.orientation = orientation;
+    shapes.support = support_matrices(orientation);
+  }
+  rebuild_pairs(reference, shapes);
   list_.set_builds(static_cast<int>(s.list_builds));
 
   std::map<std::pair<long long, long long>, std::size_t> entry_of;

@@ -69,7 +69,7 @@ double max_radius(const RadiusView& radius) {
 
 // The partners j > i of particle i found through the cell grid; writes them to `out` (up to
 // `capacity` of them) when it is not null and returns how many there are.
-template <class PositionView, class RadiusView, class IntView>
+template <class PositionView, class RadiusView, class IntView, class Shapes>
 struct PartnerSearch {
   PositionView position;
   RadiusView radius;
@@ -78,6 +78,16 @@ struct PartnerSearch {
   CellGrid grid;
   Box box;
   double skin;
+  Shapes shapes;
+  bool prune;  // shapes given: the separating-axis test as well
+
+  // |r| (|r| - h_i - h_j) <= (skin + reach) |r|, kept multiplied by |r| as in the pair kernel; a
+  // pair at r = 0 is kept.
+  KOKKOS_INLINE_FUNCTION bool axis_gap_within_skin(int i, int j, Vec3 r, double r2) const {
+    const double scaled_gap = r2 - kx::sqrt(stored_quadratic_form(shapes.support, i, r)) -
+                              kx::sqrt(stored_quadratic_form(shapes.support, j, r));
+    return scaled_gap <= (skin + shapes.reach) * kx::sqrt(r2);
+  }
 
   KOKKOS_INLINE_FUNCTION int partners(int i, int* out, int capacity) const {
     const Vec3 pi = load3(position, i);
@@ -98,7 +108,9 @@ struct PartnerSearch {
             const int j = cell_particles(k);
             if (j <= i) break;
             const double cutoff = ri + radius(j) + skin;
-            if (norm2(box.displacement(pi, load3(position, j))) < cutoff * cutoff) {
+            const Vec3 r = box.displacement(pi, load3(position, j));
+            const double r2 = norm2(r);
+            if (r2 < cutoff * cutoff && (!prune || axis_gap_within_skin(i, j, r, r2))) {
               if (out != nullptr && count < capacity) out[count] = j;
               ++count;
             }
@@ -163,6 +175,31 @@ void build_transpose(const IntView& second, int n, IntView& reverse_offsets, Int
   sort_rows<ExecSpace>(offsets, pairs);
 }
 
+// Largest |dx| + R 2 sin(theta/2) since the reference (a move and the farthest a turn moves a
+// surface point); non-finite counts as infinite.
+template <class ExecSpace, class PositionView, class ReferenceView, class OrientationView,
+          class ReferenceOrientationView, class SweepView>
+double max_sweep(const PositionView& position, const ReferenceView& reference, const OrientationView& orientation,
+                 const ReferenceOrientationView& reference_orientation, const SweepView& sweep_radius, const Box& box) {
+  const int n = static_cast<int>(position.extent(0));
+  if (n == 0) return 0;
+  const double invalid = std::numeric_limits<double>::infinity();
+  double result = 0;
+  Kokkos::parallel_reduce(
+      "fluidize::neighbor_max_sweep", Kokkos::RangePolicy<ExecSpace>(0, n),
+      KOKKOS_LAMBDA(const int i, double& m) {
+        const double move = kx::sqrt(norm2(box.displacement(load3(reference, i), load3(position, i))));
+        double c = 0;  // q_build . q = cos(theta/2) (up to sign)
+        for (int k = 0; k < 4; ++k) c += reference_orientation(i, k) * orientation(i, k);
+        const double sin_half = kx::sqrt(max_with(0.0, 1 - c * c));
+        const double d = move + 2 * sweep_radius(i) * sin_half;
+        const double v = kx::isfinite(d) ? d : invalid;
+        if (v > m) m = v;
+      },
+      Kokkos::Max<double>(result));
+  return result;
+}
+
 // Largest squared displacement (minimum image) since the reference; non-finite counts as infinite.
 template <class ExecSpace, class PositionView, class ReferenceView>
 double max_displacement_squared(const PositionView& position, const ReferenceView& reference, const Box& box) {
@@ -184,7 +221,8 @@ double max_displacement_squared(const PositionView& position, const ReferenceVie
 }  // namespace neighbor_detail
 
 template <class ExecSpace>
-void NeighborList<ExecSpace>::build(PositionView position, RadiusView radius, const Box& box, double skin) {
+void NeighborList<ExecSpace>::build(PositionView position, RadiusView radius, const Box& box, double skin,
+                                    const CandidateShapes<memory_space>& shapes) {
   using IntView = Kokkos::View<int*, memory_space>;
   const int n = static_cast<int>(position.extent(0));
   if (radius.extent(0) != position.extent(0)) {
@@ -214,8 +252,12 @@ void NeighborList<ExecSpace>::build(PositionView position, RadiusView radius, co
       n, grid.num_cells(), KOKKOS_LAMBDA(const int i) { return grid.cell_of(load3(position, i)); }, cell_offsets_,
       cell_particles_);
 
-  const neighbor_detail::PartnerSearch<PositionView, RadiusView, IntView> search{
-      position, radius, cell_offsets_, cell_particles_, grid_, box, skin};
+  const bool prune = shapes.enabled();
+  if (prune && (shapes.support.extent(0) != position.extent(0) || shapes.orientation.extent(0) != position.extent(0) ||
+                shapes.sweep_radius.extent(0) != position.extent(0)))
+    throw std::invalid_argument("NeighborList::build: the candidate shapes do not have one row per particle");
+  const neighbor_detail::PartnerSearch<PositionView, RadiusView, IntView, CandidateShapes<memory_space>> search{
+      position, radius, cell_offsets_, cell_particles_, grid_, box, skin, shapes, prune};
   num_pairs_ = neighbor_detail::build_pairs<ExecSpace>(search, n, offsets, first, second);
   neighbor_detail::build_transpose<ExecSpace>(second, n, reverse_offsets, reverse_pair);
 
@@ -223,6 +265,16 @@ void NeighborList<ExecSpace>::build(PositionView position, RadiusView radius, co
     reference_position_ = Kokkos::View<double* [3], memory_space>(
         Kokkos::ViewAllocateWithoutInitializing("fluidize::neighbor_reference_position"), n);
   Kokkos::deep_copy(reference_position_, position);
+  if (prune) {
+    if (reference_orientation_.extent(0) != position.extent(0))
+      reference_orientation_ = Kokkos::View<double* [4], memory_space>(
+          Kokkos::ViewAllocateWithoutInitializing("fluidize::neighbor_reference_orientation"), n);
+    Kokkos::deep_copy(reference_orientation_, shapes.orientation);
+    sweep_radius_ = shapes.sweep_radius;
+  } else {
+    reference_orientation_ = {};
+    sweep_radius_ = {};
+  }
   box_ = box;
   skin_ = skin;
   num_particles_ = n;
@@ -230,8 +282,14 @@ void NeighborList<ExecSpace>::build(PositionView position, RadiusView radius, co
 }
 
 template <class ExecSpace>
-bool NeighborList<ExecSpace>::needs_rebuild(PositionView position) const {
+bool NeighborList<ExecSpace>::needs_rebuild(PositionView position, OrientationView orientation) const {
   if (builds_ == 0 || static_cast<int>(position.extent(0)) != num_particles_) return true;
+  if (reference_orientation_.extent(0) > 0) {
+    if (orientation.extent(0) != position.extent(0))
+      throw std::invalid_argument("NeighborList::needs_rebuild: a list built with shapes needs the orientations");
+    return neighbor_detail::max_sweep<ExecSpace>(position, reference_position_, orientation, reference_orientation_,
+                                                 sweep_radius_, box_) > 0.5 * skin_;
+  }
   const double max_d2 = neighbor_detail::max_displacement_squared<ExecSpace>(position, reference_position_, box_);
   return max_d2 > 0.25 * skin_ * skin_;
 }

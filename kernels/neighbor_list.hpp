@@ -6,6 +6,7 @@
 #include <Kokkos_Core.hpp>
 
 #include "core/domain.hpp"
+#include "core/mat3.hpp"
 
 namespace fluidize {
 
@@ -71,6 +72,20 @@ struct CellGrid {
 // would hold far more cells than particles (a dilute system in a large box) to bound memory.
 CellGrid make_cell_grid(const Box& box, double min_width, int num_particles);
 
+// What a list of non-spherical particles prunes its candidates with (NeighborList::build): each
+// particle's support matrix Q = A^-1 and orientation at the build, and how far a turn can move
+// its surface. An elongated particle's bounding sphere holds many neighbours its body never
+// comes near (at alpha 2.5 two thirds of the candidates), and the pair kernel tested them all
+// every step.
+template <class MemorySpace>
+struct CandidateShapes {
+  Kokkos::View<const double* [6], MemorySpace> support;      // Q = A^-1
+  Kokkos::View<const double* [4], MemorySpace> orientation;  // the quaternion Q was built from
+  Kokkos::View<const double*, MemorySpace> sweep_radius;     // largest semi-axis; 0 for a sphere
+  double reach = 0;  // pairs still interact this far apart (the van der Waals range)
+  bool enabled() const { return support.extent(0) > 0; }
+};
+
 template <class ExecSpace>
 class NeighborList {
  public:
@@ -85,11 +100,21 @@ class NeighborList {
   // 2 * (2 * max radius + skin), where the minimum image would be ambiguous. Every build
   // allocates fresh views, so copies of the previous ones (e.g. to carry contact history
   // across a rebuild) keep the old list intact.
-  void build(PositionView position, RadiusView radius, const Box& box, double skin);
+  //
+  // With shapes, a pair is kept only if also its separating-axis gap along the line of centres,
+  // |r| - h_i(r^) - h_j(r^) with h(u) = sqrt(u^T Q u) the support function, is at most skin +
+  // reach. That gap bounds the surface distance from below, and with u held fixed it can shrink
+  // by at most |dx| + R 2 sin(theta/2) per particle (a move dx and a turn theta; h is
+  // R-Lipschitz), so a pruned pair cannot come within reach of touching while every particle's
+  // |dx| + R 2 sin(theta/2) stays below skin / 2: needs_rebuild checks exactly that.
+  using OrientationView = Kokkos::View<const double* [4], memory_space>;
+  void build(PositionView position, RadiusView radius, const Box& box, double skin,
+             const CandidateShapes<memory_space>& shapes = {});
 
   // True when some particle moved (minimum image) more than skin / 2 since the last build, or
-  // when there was no build yet or the particle count changed.
-  bool needs_rebuild(PositionView position) const;
+  // when there was no build yet or the particle count changed. A list built with shapes counts
+  // a particle's turn too, as R 2 sin(theta/2) = 2 R sqrt(1 - (q_build . q)^2), added to its move.
+  bool needs_rebuild(PositionView position, OrientationView orientation = {}) const;
 
   int num_pairs() const { return num_pairs_; }
   int num_particles() const { return num_particles_; }
@@ -101,6 +126,8 @@ class NeighborList {
   Kokkos::View<const int*, memory_space> cell_particles() const { return cell_particles_; }
   // Positions at the last build, the skin criterion's reference (checkpoints save it).
   Kokkos::View<const double* [3], memory_space> reference_position() const { return reference_position_; }
+  // Orientations at the last build of a list built with shapes (else empty); checkpoints save it.
+  Kokkos::View<const double* [4], memory_space> reference_orientation() const { return reference_orientation_; }
   // A restart rebuilds from the checkpointed reference positions, then restores the count.
   void set_builds(int builds) { builds_ = builds; }
 
@@ -116,6 +143,8 @@ class NeighborList {
   Kokkos::View<int*, memory_space> cell_offsets_;
   Kokkos::View<int*, memory_space> cell_particles_;
   Kokkos::View<double* [3], memory_space> reference_position_;  // positions at the last build
+  Kokkos::View<double* [4], memory_space> reference_orientation_;  // with shapes: orientations then
+  Kokkos::View<const double*, memory_space> sweep_radius_;         // with shapes
   CellGrid grid_;
   Box box_;
   double skin_ = 0;

@@ -481,8 +481,8 @@ TEST(DemPhysics, ContactHistorySurvivesARelabellingThatMirrorsThePair) {
   h(1) = 0;
   Kokkos::deep_copy(swap, h);
   relabelled.reorder_particles(swap);
-  relabelled.rebuild_pairs(relabelled.particles().position, swap);
-  plain.rebuild_pairs(plain.particles().position);
+  relabelled.rebuild_pairs(relabelled.particles().position, relabelled.candidate_shapes(), swap);
+  plain.rebuild_pairs(plain.particles().position, plain.candidate_shapes());
   for (int k = 0; k < 150; ++k) {  // the pair is pushed apart in ~400 steps
     plain.step();
     relabelled.step();

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "kernels/contact_geometry.hpp"
+#include "kernels/ellipsoid.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "tests/test_harness.hpp"
 
@@ -359,6 +361,184 @@ TEST(NeighborList, EmptyAndSingleParticle) {
     EXPECT_TRUE(h.first.empty() && h.second.empty() && h.reverse_pair.empty());
     EXPECT_FALSE(list.needs_rebuild(d.position));
   }
+}
+
+// Spheroids for the orientation-aware list: semi-axes (r_e, r_e, r_p) of volume-equivalent
+// radius 1, random orientations, bounding radius = largest semi-axis.
+struct Spheroids {
+  Particles centres;  // radius = bounding radius
+  std::vector<fluidize::Quat> orientation;
+  std::vector<Vec3> semi_axes;
+  std::vector<fluidize::EllipsoidFrame> frame;
+};
+
+fluidize::Quat random_orientation(std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  return fluidize::normalized(fluidize::Quat{g(rng), g(rng), g(rng), g(rng)});
+}
+
+Spheroids random_spheroids(int n, const Box& box, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Spheroids s;
+  s.centres = random_particles(n, box, kRadius, 0.3, 2.0, seed);
+  for (int i = 0; i < n; ++i) {
+    const double alpha = i % 3 == 0 ? 0.4 : (i % 3 == 1 ? 2.5 : 1.0);  // oblate, prolate, spheres
+    const Vec3 axes{std::cbrt(1 / alpha), std::cbrt(1 / alpha), std::cbrt(alpha * alpha)};
+    s.semi_axes.push_back(axes);
+    s.orientation.push_back(random_orientation(rng));
+    s.frame.push_back(fluidize::ellipsoid_frame(s.orientation.back(), axes));
+    s.centres.radius[i] = std::max(axes.x, axes.z);
+  }
+  return s;
+}
+
+struct DeviceShapes {
+  Kokkos::View<double* [6], TestMemSpace> support;
+  Kokkos::View<double* [4], TestMemSpace> orientation;
+  Kokkos::View<double*, TestMemSpace> sweep;
+  fluidize::CandidateShapes<TestMemSpace> view(double reach) const { return {support, orientation, sweep, reach}; }
+};
+
+DeviceShapes to_device(const Spheroids& s) {
+  const int n = s.centres.size();
+  DeviceShapes d{Kokkos::View<double* [6], TestMemSpace>("support", n),
+                 Kokkos::View<double* [4], TestMemSpace>("orientation", n),
+                 Kokkos::View<double*, TestMemSpace>("sweep", n)};
+  auto Q = Kokkos::create_mirror_view(d.support);
+  auto q = Kokkos::create_mirror_view(d.orientation);
+  auto sweep = Kokkos::create_mirror_view(d.sweep);
+  for (int i = 0; i < n; ++i) {
+    fluidize::store_symmetric(Q, i, s.frame[i].Q);
+    fluidize::store_quat(q, i, s.orientation[i]);
+    sweep(i) = s.semi_axes[i].x == s.semi_axes[i].z ? 0.0 : s.centres.radius[i];
+  }
+  Kokkos::deep_copy(d.support, Q);
+  Kokkos::deep_copy(d.orientation, q);
+  Kokkos::deep_copy(d.sweep, sweep);
+  return d;
+}
+
+// Minimum-image displacement j - i, as the oracle takes it.
+Vec3 minimum_image(const Particles& p, const Box& box, int i, int j) {
+  Vec3 r = p.position[j] - p.position[i];
+  const double ly = box.length_y();
+  if (box.periodic_y) {
+    if (r.y > 0.5 * ly) r.y -= ly;
+    if (r.y < -0.5 * ly) r.y += ly;
+  }
+  return r;
+}
+
+// The separating-axis gap along the line of centres, |r| - h_i(r^) - h_j(r^), written out here.
+double axis_gap(const Spheroids& s, int i, int j, Vec3 r) {
+  const double d = fluidize::norm(r);
+  const Vec3 u = r / d;
+  return d - fluidize::support_height(s.frame[i].Q, u) - fluidize::support_height(s.frame[j].Q, u);
+}
+
+TEST(NeighborList, OrientationAwareListKeepsExactlyThePairsWithinTheSkinAlongTheAxis) {
+  const int n = 1500;
+  const Box box = dense_box(n, kRadius, 13.0, true);
+  const Spheroids s = random_spheroids(n, box, 21);
+  const DeviceParticles d = to_device(s.centres);
+  const DeviceShapes shapes = to_device(s);
+  for (const double reach : {0.0, 0.2}) {
+    List list;
+    list.build(d.position, d.radius, box, kSkin, shapes.view(reach));
+    PairVector oracle;
+    const PairVector bounding = brute_force_pairs(s.centres, box, kSkin);
+    for (const auto& [i, j] : bounding)
+      if (axis_gap(s, i, j, minimum_image(s.centres, box, i, j)) <= kSkin + reach) oracle.emplace_back(i, j);
+    SCOPED_TRACE("reach " + std::to_string(reach));
+    EXPECT_GT(count_periodic_image_pairs(oracle, s.centres, box), 50);
+    EXPECT_LT(oracle.size(), 0.8 * bounding.size()) << "the bounding spheres of spheroids hold many far pairs";
+    expect_matches_oracle(copy_to_host(list), oracle, n);
+  }
+}
+
+// The guarantee the pruning rests on: a pruned pair does not touch while each particle has moved
+// and turned by less than half the skin in all, |dx| + R 2 sin(theta/2) < skin / 2. Each pruned
+// pair is pushed towards the other along the line of centres and turned about a random axis,
+// splitting the budget between the two in several ways; the exact narrow phase decides.
+TEST(NeighborList, PrunedPairsCannotTouchBeforeTheSkinCriterionFires) {
+  const int n = 1500;
+  const Box box = dense_box(n, kRadius, 13.0, true);
+  const Spheroids s = random_spheroids(n, box, 22);
+  const DeviceParticles d = to_device(s.centres);
+  const DeviceShapes shapes = to_device(s);
+  List list;
+  list.build(d.position, d.radius, box, kSkin, shapes.view(0.0));
+  const HostList h = copy_to_host(list);
+  std::vector<std::pair<int, int>> kept;
+  for (int k = 0; k < h.num_pairs; ++k) kept.emplace_back(h.first[k], h.second[k]);
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double budget = 0.999 * 0.5 * kSkin;
+  int pruned = 0, near_pruned = 0, touching = 0;
+  for (const auto& [i, j] : brute_force_pairs(s.centres, box, kSkin)) {
+    if (std::binary_search(kept.begin(), kept.end(), std::make_pair(i, j))) continue;
+    ++pruned;
+    const Vec3 r = minimum_image(s.centres, box, i, j);
+    if (axis_gap(s, i, j, r) < 2 * kSkin) ++near_pruned;
+    const Vec3 u_r = r / fluidize::norm(r);
+    for (int trial = 0; trial < 8; ++trial) {
+      Vec3 moved_r = r;
+      fluidize::EllipsoidFrame frame[2] = {s.frame[i], s.frame[j]};
+      const int ends[2] = {i, j};
+      for (int e = 0; e < 2; ++e) {
+        const double move = budget * u(rng);  // the rest of the budget goes into the turn
+        moved_r = moved_r - (e == 0 ? 1.0 : -1.0) * move * u_r;
+        const double sweep = s.semi_axes[ends[e]].x == s.semi_axes[ends[e]].z ? 0.0 : s.centres.radius[ends[e]];
+        if (sweep == 0) continue;
+        const double sin_half = std::min(1.0, (budget - move) / (2 * sweep));
+        const double angle = 2 * std::asin(sin_half);
+        const fluidize::Quat turn = fluidize::axis_angle(fluidize::normalized(Vec3{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5}), angle);
+        frame[e] = fluidize::ellipsoid_frame(turn * s.orientation[ends[e]], s.semi_axes[ends[e]]);
+      }
+      if (fluidize::detect_contact(moved_r, frame[0], frame[1], -1, -1).touching) ++touching;
+    }
+  }
+  EXPECT_GT(near_pruned, 200) << "too few pruned pairs near the skin to test the bound";
+  EXPECT_EQ(touching, 0) << "of " << pruned << " pruned pairs, moved within the skin budget";
+}
+
+TEST(NeighborList, OrientationAwareListRebuildsWhenATurnSweepsHalfTheSkin) {
+  const int n = 300;
+  const Box box = dense_box(n, kRadius, 13.0, true);
+  const Spheroids s = random_spheroids(n, box, 24);
+  const DeviceParticles d = to_device(s.centres);
+  DeviceShapes shapes = to_device(s);
+  List list;
+  list.build(d.position, d.radius, box, kSkin, shapes.view(0.0));
+  EXPECT_FALSE(list.needs_rebuild(d.position, shapes.orientation));
+  EXPECT_THROW((void)list.needs_rebuild(d.position), std::invalid_argument) << "orientations are needed";
+  const int prolate = 1;  // i % 3 == 1: alpha 2.5
+  const double radius = s.centres.radius[prolate];
+  const Vec3 p = s.centres.position[prolate];
+  const Vec3 axis = fluidize::normalized(Vec3{0.3, -0.5, 0.8});
+  auto turn_to = [&](double sweep_fraction, double move_fraction) {
+    const double angle = 2 * std::asin(sweep_fraction * 0.5 * kSkin / (2 * radius));
+    auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), shapes.orientation);
+    fluidize::store_quat(q, prolate, fluidize::axis_angle(axis, angle) * s.orientation[prolate]);
+    Kokkos::deep_copy(shapes.orientation, q);
+    move_particle(d, prolate, p + move_fraction * 0.5 * kSkin * Vec3{1, 0, 0});
+    return list.needs_rebuild(d.position, shapes.orientation);
+  };
+  EXPECT_FALSE(turn_to(0.98, 0.0)) << "a turn sweeping 0.98 of skin / 2";
+  EXPECT_TRUE(turn_to(1.02, 0.0)) << "a turn sweeping 1.02 of skin / 2";
+  EXPECT_FALSE(turn_to(0.49, 0.49)) << "move and turn together below skin / 2";
+  EXPECT_TRUE(turn_to(0.52, 0.5)) << "move and turn together above skin / 2";
+  const auto reference = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.reference_orientation());
+  EXPECT_EQ(reference(prolate, 0), s.orientation[prolate].w) << "the reference keeps the orientations of the build";
+  // A sphere's turn moves no surface point.
+  const int sphere = 2;
+  auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), shapes.orientation);
+  fluidize::store_quat(q, prolate, s.orientation[prolate]);
+  fluidize::store_quat(q, sphere, fluidize::axis_angle(axis, 3.0) * s.orientation[sphere]);
+  Kokkos::deep_copy(shapes.orientation, q);
+  move_particle(d, prolate, p);
+  EXPECT_FALSE(list.needs_rebuild(d.position, shapes.orientation));
 }
 
 // Not asserted: the build time of the seed's bed (18,000 spheres, 60 x 6 x 480 d_p box,
