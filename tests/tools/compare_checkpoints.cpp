@@ -21,8 +21,9 @@ bool same(const Map& a, const Map& b, const char* kind) {
         return false;
       }
     } else {
+      // An empty array's data() may be null, which memcmp must not get even for 0 bytes.
       if (value.size() != it->second.size() ||
-          std::memcmp(value.data(), it->second.data(), value.size() * sizeof(value[0])) != 0) {
+          (!value.empty() && std::memcmp(value.data(), it->second.data(), value.size() * sizeof(value[0])) != 0)) {
         std::size_t k = 0;
         while (k < value.size() && k < it->second.size() && std::memcmp(&value[k], &it->second[k], sizeof value[k]) == 0) ++k;
         std::cerr << kind << " '" << key << "' differs at element " << k << " (sizes " << value.size() << ", "
