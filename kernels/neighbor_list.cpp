@@ -49,22 +49,33 @@ using csr::exclusive_scan_in_place;
 using csr::insertion_sort;
 using csr::sort_rows;
 
-// Largest radius; a negative or non-finite radius turns the result into +infinity.
-template <class ExecSpace, class RadiusView>
-double max_radius(const RadiusView& radius) {
-  const int n = static_cast<int>(radius.extent(0));
+// The largest value_of(i) over the particles, +infinity if any of them is not finite (0 for none):
+// the broad phase's checks must see a NaN rather than skip it.
+template <class ExecSpace, class ValueOf>
+double largest_or_infinite(const char* label, int n, const ValueOf& value_of) {
   if (n == 0) return 0;
   const double invalid = std::numeric_limits<double>::infinity();
   double result = 0;
   Kokkos::parallel_reduce(
-      "fluidize::neighbor_max_radius", Kokkos::RangePolicy<ExecSpace>(0, n),
+      label, Kokkos::RangePolicy<ExecSpace>(0, n),
       KOKKOS_LAMBDA(const int i, double& m) {
-        const double r = radius(i);
-        const double v = (r >= 0 && kx::isfinite(r)) ? r : invalid;
+        const double d = value_of(i);
+        const double v = kx::isfinite(d) ? d : invalid;
         if (v > m) m = v;
       },
       Kokkos::Max<double>(result));
   return result;
+}
+
+// Largest radius; a negative or non-finite radius turns the result into +infinity.
+template <class ExecSpace, class RadiusView>
+double max_radius(const RadiusView& radius) {
+  const double invalid = std::numeric_limits<double>::infinity();
+  return largest_or_infinite<ExecSpace>(
+      "fluidize::neighbor_max_radius", static_cast<int>(radius.extent(0)), KOKKOS_LAMBDA(const int i) {
+        const double r = radius(i);
+        return r >= 0 ? r : invalid;
+      });
 }
 
 // The partners j > i of particle i found through the cell grid; writes them to `out` (up to
@@ -181,41 +192,23 @@ template <class ExecSpace, class PositionView, class ReferenceView, class Orient
           class ReferenceOrientationView, class SweepView>
 double max_sweep(const PositionView& position, const ReferenceView& reference, const OrientationView& orientation,
                  const ReferenceOrientationView& reference_orientation, const SweepView& sweep_radius, const Box& box) {
-  const int n = static_cast<int>(position.extent(0));
-  if (n == 0) return 0;
-  const double invalid = std::numeric_limits<double>::infinity();
-  double result = 0;
-  Kokkos::parallel_reduce(
-      "fluidize::neighbor_max_sweep", Kokkos::RangePolicy<ExecSpace>(0, n),
-      KOKKOS_LAMBDA(const int i, double& m) {
+  return largest_or_infinite<ExecSpace>(
+      "fluidize::neighbor_max_sweep", static_cast<int>(position.extent(0)), KOKKOS_LAMBDA(const int i) {
         const double move = kx::sqrt(norm2(box.displacement(load3(reference, i), load3(position, i))));
         double c = 0;  // q_build . q = cos(theta/2) (up to sign)
         for (int k = 0; k < 4; ++k) c += reference_orientation(i, k) * orientation(i, k);
         const double sin_half = kx::sqrt(max_with(0.0, 1 - c * c));
-        const double d = move + 2 * sweep_radius(i) * sin_half;
-        const double v = kx::isfinite(d) ? d : invalid;
-        if (v > m) m = v;
-      },
-      Kokkos::Max<double>(result));
-  return result;
+        return move + 2 * sweep_radius(i) * sin_half;
+      });
 }
 
 // Largest squared displacement (minimum image) since the reference; non-finite counts as infinite.
 template <class ExecSpace, class PositionView, class ReferenceView>
 double max_displacement_squared(const PositionView& position, const ReferenceView& reference, const Box& box) {
-  const int n = static_cast<int>(position.extent(0));
-  if (n == 0) return 0;
-  const double invalid = std::numeric_limits<double>::infinity();
-  double result = 0;
-  Kokkos::parallel_reduce(
-      "fluidize::neighbor_max_displacement", Kokkos::RangePolicy<ExecSpace>(0, n),
-      KOKKOS_LAMBDA(const int i, double& m) {
-        const double d2 = norm2(box.displacement(load3(reference, i), load3(position, i)));
-        const double v = kx::isfinite(d2) ? d2 : invalid;
-        if (v > m) m = v;
-      },
-      Kokkos::Max<double>(result));
-  return result;
+  return largest_or_infinite<ExecSpace>(
+      "fluidize::neighbor_max_displacement", static_cast<int>(position.extent(0)), KOKKOS_LAMBDA(const int i) {
+        return norm2(box.displacement(load3(reference, i), load3(position, i)));
+      });
 }
 
 }  // namespace neighbor_detail
