@@ -20,6 +20,7 @@ option(FLUIDIZE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 
 include(FluidizeDependencies)
 include(FluidizeWarnings)
+include(FluidizeSimd)
 include(FluidizeVersion)
 include(CTest)
 

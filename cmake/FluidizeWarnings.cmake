@@ -18,9 +18,11 @@ if(FLUIDIZE_CUDA)
   endif()
 else()
   target_compile_options(fluidize_options INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wpedantic)
-  # Nothing reads errno: without this every sqrt carries a branch to libm for negative input, and
-  # the contact lanes' square roots (core/lanes.hpp) cannot share SIMD registers.
-  target_compile_options(fluidize_options INTERFACE -fno-math-errno)
+  # Nothing reads errno: without this every sqrt carries a branch to libm for negative input.
+  # No contraction into fused multiply-adds, even where a user's flags enable FMA: the host SIMD
+  # lanes (core/lanes.hpp) must compute the scalar code's bits, and GCC contracts the two forms
+  # in different places.
+  target_compile_options(fluidize_options INTERFACE -fno-math-errno -ffp-contract=off)
   if(FLUIDIZE_WERROR)
     target_compile_options(fluidize_options INTERFACE -Werror)
   endif()

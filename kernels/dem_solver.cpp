@@ -7,6 +7,7 @@
 #include "core/quaternion.hpp"
 #include "kernels/contact_geometry.hpp"
 #include "kernels/deterministic_sum.hpp"
+#include "kernels/ellipsoid_pair_forces.hpp"
 #include "kernels/ellipsoid.hpp"
 #include "kernels/particle_order.hpp"
 #include "kernels/rigid_rotation.hpp"
@@ -39,50 +40,6 @@ WallSet make_walls(const Box& box) {
   return w;
 }
 
-// What a touching pair's contact law puts on its two particles.
-struct PairLoad {
-  Vec3 force_i, torque_i, torque_j;
-};
-
-// Hertz-Mindlin at a contact point `point` (relative to c_i; r = c_j - c_i), the relative
-// velocity of the two material points there, and the moments of the contact force about both
-// centres. `tangential` is the pair's spring, read and updated.
-KOKKOS_FORCEINLINE_FUNCTION PairLoad contact_load(const HertzMindlin& law, double overlap, double radius,
-                                                  Vec3 normal, Vec3 point, Vec3 r, double m_eff, Vec3 vi, Vec3 vj,
-                                                  Vec3 wi, Vec3 wj, Vec3& tangential, double dt) {
-  const Vec3 arm_i = point;
-  const Vec3 arm_j = point - r;
-  const Vec3 v_rel = vj + cross(wj, arm_j) - vi - cross(wi, arm_i);
-  const ContactResponse c = law.evaluate(overlap, radius, m_eff, normal, v_rel, wi - wj, tangential, dt);
-  tangential = c.tangential_displacement;
-  return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i, cross(arm_j, -c.force_i) - c.rolling_torque_i};
-}
-
-// The per-pair outputs of the pair kernels, indexed by pair.
-template <class MemorySpace>
-struct PairRecord {
-  Kokkos::View<double* [3], MemorySpace> force, torque_i, torque_j, tangential;
-  Kokkos::View<double* [2], MemorySpace> warm;
-  Kokkos::View<double*, MemorySpace> overlap_ratio;
-  Kokkos::View<int*, MemorySpace> touching;
-
-  // A pair not in contact: no force or torque, no tangential history, a cold GP start. A pair
-  // that was not active (touching or cohesive) at the last evaluation already holds exactly that:
-  // the list build zero-fills its buffers and marks the pairs it carries history for as touching.
-  // So only a change is written; most candidates of elongated shapes stay apart step after step,
-  // and clearing them again was a sixth of the spheroid step.
-  KOKKOS_FORCEINLINE_FUNCTION void separated(int p, bool was_active) const {
-    if (!was_active) return;
-    store3(tangential, p, Vec3{});
-    warm(p, 0) = warm(p, 1) = -1;
-    touching(p) = 0;
-    overlap_ratio(p) = 0;
-    store3(force, p, Vec3{});
-    store3(torque_i, p, Vec3{});
-    store3(torque_j, p, Vec3{});
-  }
-};
-
 // A stored GP root of the pair (i, j) as the root of (j, i): s -> 1 - s. The markers outside
 // (0, 1) (-1: cold start; 0: a sphere pair's unused roots) stay as they are.
 KOKKOS_INLINE_FUNCTION double mirrored_root(double s) { return (s > 0 && s < 1) ? 1 - s : s; }
@@ -91,10 +48,6 @@ KOKKOS_INLINE_FUNCTION double mirrored_root(double s) { return (s > 0 && s < 1) 
 KOKKOS_FORCEINLINE_FUNCTION Vec3 half_kick(Vec3 v, Vec3 f, double half_dt, double mass) {
   const double inv_m = 1.0 / mass;
   return v + (half_dt * inv_m) * f;
-}
-
-KOKKOS_INLINE_FUNCTION double effective_mass(const Shape& si, const Shape& sj) {
-  return si.mass * sj.mass / (si.mass + sj.mass);
 }
 
 bool all_spheres(const std::vector<Shape>& shapes) {
@@ -413,115 +366,41 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
 
 template <class ExecSpace>
 void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
-  const Box box = params_.box;
-  const double dt = params_.dt;
-  const HertzMindlin law = law_;
-  auto first = list_.first;
-  auto second = list_.second;
-  auto x = particles_.position;
-  auto v = particles_.velocity;
-  auto shape = particles_.shape;
-  auto table = shapes_.device;
-  const PairRecord<memory_space> record{pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
-                                       pair_warm_start_, pair_overlap_ratio_, pair_touching_};
-  auto shape_A = shape_A_;
-  auto shape_Q = shape_Q_;
-  auto omega = angular_velocity_;
-  auto vdw_normal = pair_vdw_normal_;
-  auto cohesive = pair_cohesive_;
-  const VanDerWaals vdw = params_.vdw;
-  const bool cohesion = vdw.hamaker > 0 && vdw.h_max > 0;
-  const double range = cohesion ? vdw.h_max : 0.0;  // how far apart a pair still interacts
-  const bool exact_normal = params_.contact_normal == ContactNormal::minimum_translation;
+  EllipsoidPairForces<memory_space> kernel(law_);
+  kernel.box = params_.box;
+  kernel.dt = params_.dt;
+  kernel.vdw = params_.vdw;
+  kernel.exact_normal = params_.contact_normal == ContactNormal::minimum_translation;
+  kernel.num_pairs = list_.num_pairs();
+  kernel.first = list_.first;
+  kernel.second = list_.second;
+  kernel.x = particles_.position;
+  kernel.v = particles_.velocity;
+  kernel.omega = angular_velocity_;
+  kernel.shape = particles_.shape;
+  kernel.table = shapes_.device;
+  kernel.shape_A = shape_A_;
+  kernel.shape_Q = shape_Q_;
+  kernel.record = {pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
+                   pair_warm_start_, pair_overlap_ratio_, pair_touching_};
+  kernel.vdw_normal = pair_vdw_normal_;
+  kernel.cohesive = pair_cohesive_;
   // The reduction counts narrow-phase iteration-cap hits (low 32 bits) and deep overlaps
   // (high bits) in the same pass.
   long long packed_flags = 0;
-  Kokkos::parallel_reduce(
-      "dem::pair_forces", Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>(0, list_.num_pairs()),
-      KOKKOS_LAMBDA(const int p, long long& flag_sum) {
-        const int i = first(p), j = second(p);
-        const Shape& si = table(shape(i));
-        const Shape& sj = table(shape(j));
-        const Vec3 r = box.displacement(load3(x, i), load3(x, j));
-        const bool was_active = record.touching(p) != 0 || cohesive(p) != 0;
-        const double reach = si.bounding_radius + sj.bounding_radius + range;
-        const bool both_spheres = is_sphere(si) && is_sphere(sj);
-        // Separating axis along the line of centres: the projections of the two ellipsoids on r
-        // have half-widths sqrt(r^T Q r) / |r|; their gap is a lower bound of the surface gap. Two
-        // quadratic forms reject most candidates of elongated shapes before any Newton solve. The
-        // gap is kept multiplied by |r|, (r^2 - sqrt(r^T Q_i r) - sqrt(r^T Q_j r)), so the test
-        // runs for every candidate without a division.
-        const double r2 = norm2(r);
-        const bool in_bounds = r2 < reach * reach;
-        const double scaled_axis_gap = in_bounds && !both_spheres
-                                           ? r2 - kx::sqrt(stored_quadratic_form(shape_Q, i, r)) -
-                                                 kx::sqrt(stored_quadratic_form(shape_Q, j, r))
-                                           : 0.0;
-        const bool out_of_reach =
-            !in_bounds || (!both_spheres && scaled_axis_gap >= (cohesion ? range * kx::sqrt(r2) : 0.0));
-        if (out_of_reach) {
-          // Most candidates of elongated shapes end here, before any ContactGeometry is
-          // zero-filled (that alone was a tenth of the kernel).
-          if (was_active) {
-            record.separated(p, true);
-            cohesive(p) = 0;
-            store3(vdw_normal, p, Vec3{});
-          }
-          return;
-        }
-        record.touching(p) = 0;
-        cohesive(p) = 0;
-        record.overlap_ratio(p) = 0;
-        Vec3 f_i{}, t_i{}, t_j{};
-        // One conditional expression, so the chosen branch builds g in place: a default-built g
-        // assigned later was zero-filled once more per pair. Frames are loaded only where used.
-        const bool solve = !both_spheres && scaled_axis_gap < 0;
-        ContactGeometry g =
-            both_spheres ? detect_sphere_contact(r, si.semi_axes.x, sj.semi_axes.x)
-            : solve      ? detect_contact(r, EllipsoidFrame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)},
-                                          EllipsoidFrame{load_symmetric(shape_A, j), load_symmetric(shape_Q, j)},
-                                          record.warm(p, 0), record.warm(p, 1))
-                         : ContactGeometry{};
-        if (solve) flag_sum += (g.hit_iteration_cap ? 1LL : 0LL) + (g.deep_overlap ? (1LL << 32) : 0LL);
-        if (solve && exact_normal && g.touching)
-          refine_to_minimum_translation(g, r, load_symmetric(shape_Q, i), load_symmetric(shape_Q, j));
-        const bool in_range = !both_spheres || norm(r) - si.semi_axes.x - sj.semi_axes.x < range || g.touching;
-        if (g.touching) {
-          record.warm(p, 0) = g.s_i;
-          record.warm(p, 1) = g.s_j;
-          record.touching(p) = 1;
-          record.overlap_ratio(p) = g.overlap / min_with(si.equivalent_diameter, sj.equivalent_diameter);
-          Vec3 spring = load3(record.tangential, p);
-          const PairLoad load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, effective_mass(si, sj),
-                                             load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
-          store3(record.tangential, p, spring);
-          f_i = load.force_i;
-          t_i = load.torque_i;
-          t_j = load.torque_j;
-        } else {
-          store3(record.tangential, p, Vec3{});
-          record.warm(p, 0) = record.warm(p, 1) = -1;
-        }
-        Vec3 next_normal{};
-        if (cohesion && in_range) {
-          const EllipsoidFrame ei{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)};
-          const EllipsoidFrame ej{load_symmetric(shape_A, j), load_symmetric(shape_Q, j)};
-          const VdwPairResult w =
-              van_der_waals_pair(vdw, r, ei, si.semi_axes, ej, sj.semi_axes, g, load3(vdw_normal, p));
-          if (w.active) {
-            f_i += w.force_i;
-            t_i += w.torque_i;
-            t_j += w.torque_j;
-            next_normal = w.normal;
-            cohesive(p) = g.touching ? 0 : 1;
-          }
-        }
-        store3(vdw_normal, p, next_normal);
-        store3(record.force, p, f_i);
-        store3(record.torque_i, p, t_i);
-        store3(record.torque_j, p, t_j);
-      },
-      packed_flags);
+#if FLUIDIZE_HOST_LANES
+  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible) {
+    using Chunked = typename EllipsoidPairForces<memory_space>::Chunked;
+    Kokkos::parallel_reduce("dem::pair_forces_lanes",
+                            Kokkos::RangePolicy<ExecSpace, Chunked, Kokkos::Schedule<Kokkos::Dynamic>>(0, kernel.num_chunks()),
+                            kernel, packed_flags);
+  } else
+#endif
+  {
+    Kokkos::parallel_reduce("dem::pair_forces",
+                            Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>(0, kernel.num_pairs), kernel,
+                            packed_flags);
+  }
   iteration_cap_hits_ += packed_flags & 0xffffffffLL;
   deep_overlaps_ += packed_flags >> 32;
 }

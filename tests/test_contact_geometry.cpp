@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <vector>
 
 #include "core/shape.hpp"
 #include "kernels/contact_geometry.hpp"
+#include "kernels/contact_geometry_lanes.hpp"
 #include "kernels/contact_normal.hpp"
 #include "tests/oracles/oracle_conversions.hpp"
 #include "tests/device_map.hpp"
@@ -464,6 +466,94 @@ TEST(ContactGeometry, DeepOverlapIsFlaggedAndBounded) {
     EXPECT_GE(got[k].overlap, exact.depth * (1 - 1e-12));
     EXPECT_TRUE(std::isfinite(got[k].radius) && got[k].radius > 0);
   }
+}
+
+// ---- the lock-step solve of several pairs (host SIMD lanes) ----
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(Vec3 a, Vec3 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
+::testing::AssertionResult same_geometry(const ContactGeometry& a, const ContactGeometry& b) {
+  const bool same = a.touching == b.touching && a.hit_iteration_cap == b.hit_iteration_cap &&
+                    a.deep_overlap == b.deep_overlap && a.iterations == b.iterations && same_bits(a.overlap, b.overlap) &&
+                    same_bits(a.normal, b.normal) && same_bits(a.point, b.point) && same_bits(a.deepest_i, b.deepest_i) &&
+                    same_bits(a.deepest_j, b.deepest_j) && same_bits(a.s_i, b.s_i) && same_bits(a.s_j, b.s_j) &&
+                    same_bits(a.radius, b.radius);
+  if (same) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "lanes: touching " << a.touching << " iterations " << a.iterations
+                                       << " s_i " << a.s_i << " s_j " << a.s_j << " overlap " << a.overlap
+                                       << "; scalar: touching " << b.touching << " iterations " << b.iterations
+                                       << " s_i " << b.s_i << " s_j " << b.s_j << " overlap " << b.overlap;
+}
+
+// Each lane must be the scalar solve bit for bit, whatever shares its register: touching pairs
+// cold and warm-started, separated ones, near-tangent ones and deep overlaps, in groups of every
+// size up to the width, so a lane that converges, separates or hits the deep path early must
+// not disturb the others.
+TEST(ContactGeometry, LockStepLanesEqualTheScalarSolveBitwise) {
+#if FLUIDIZE_HOST_LANES
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> overlap(1e-5, 0.03), gap(1e-6, 0.05), tangent(-1e-9, 1e-9);
+  std::vector<PairInput> pairs;
+  for (const PairShape& shape : same_and_mixed_shapes())
+    for (int k = 0; k < 40; ++k) {
+      pairs.push_back(random_pair(shape, -overlap(rng), rng));
+      pairs.push_back(random_pair(shape, gap(rng), rng));
+      if (k % 4 == 0) pairs.push_back(random_pair(shape, tangent(rng), rng));
+      if (k % 10 == 0) {
+        PairInput deep = random_pair(shape, 0, rng);
+        deep.r = 0.1 * deep.r;
+        pairs.push_back(deep);
+      }
+    }
+  std::shuffle(pairs.begin(), pairs.end(), rng);
+  // Half the pairs warm-started from their own solve one small move earlier.
+  std::vector<EllipsoidFrame> fi, fj;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    PairInput& p = pairs[k];
+    fi.push_back(fluidize::ellipsoid_frame(p.qi, p.semi_i));
+    fj.push_back(fluidize::ellipsoid_frame(p.qj, p.semi_j));
+    if (k % 2) continue;
+    const ContactGeometry before = fluidize::detect_contact(p.r, fi.back(), fj.back(), -1, -1);
+    p.warm_s = before.s_i;
+    p.warm_s_j = before.touching ? before.s_j : -1;
+    p.r += 1e-4 * fluidize::norm(p.r) * from_eigen(oracle::random_direction(rng));
+  }
+  int touching = 0, deep = 0, compared = 0;
+  for (int group = 1; group <= fluidize::lanes::width; ++group)
+    for (size_t first = 0; first + group <= pairs.size(); first += group) {
+      Vec3 r[fluidize::lanes::width];
+      double warm_s[fluidize::lanes::width], warm_s_j[fluidize::lanes::width];
+      fluidize::lanes::Symmetric Ai, Aj;
+      for (int k = 0; k < fluidize::lanes::width; ++k) {
+        const size_t from = first + (k < group ? k : 0);
+        const PairInput& p = pairs[from];
+        r[k] = p.r, warm_s[k] = p.warm_s, warm_s_j[k] = p.warm_s_j;
+        fluidize::lanes::set_lane(Ai, k, fi[from].A);
+        fluidize::lanes::set_lane(Aj, k, fj[from].A);
+      }
+      ContactGeometry got[fluidize::lanes::width];
+      const int deep_lanes = fluidize::detect_contacts(group, fluidize::load_lanes(r, group), Ai, Aj,
+                                                       fluidize::load_lanes(warm_s, group),
+                                                       fluidize::load_lanes(warm_s_j, group), got);
+      for (int k = 0; k < group; ++k) {
+        const ContactGeometry want = fluidize::detect_contact(r[k], fi[first + k], fj[first + k], warm_s[k], warm_s_j[k]);
+        ASSERT_EQ((deep_lanes >> k) & 1, want.deep_overlap ? 1 : 0) << "pair " << first + k;
+        if (want.deep_overlap) {
+          ++deep;
+          continue;
+        }
+        ASSERT_TRUE(same_geometry(got[k], want)) << "pair " << first + k << " in a group of " << group;
+        touching += want.touching;
+        ++compared;
+      }
+    }
+  std::printf("[ lanes ] width %d: %d solves compared bitwise, %d touching, %d deep\n", fluidize::lanes::width,
+              compared, touching, deep);
+  EXPECT_GT(touching, compared / 3);
+  EXPECT_LT(touching, compared * 3 / 4);
+  EXPECT_GT(deep, 0);
+#else
+  GTEST_SKIP() << "no host SIMD lanes in this build";
+#endif
 }
 
 // ---- curvature tensor against the implicit-surface formulas ----

@@ -1,0 +1,86 @@
+#pragma once
+// A few doubles in one SIMD register, for host kernels that run independent contacts in
+// lock-step (kernels/contact_geometry_lanes.hpp). Built on the GCC/Clang vector extensions:
+// +, -, *, /, the square root and comparisons act lane by lane and are IEEE-exact like their
+// scalar forms, so with no fused multiply-add (Fluidize never enables FMA contraction) a lane
+// computes the very bits the scalar code computes. Host only: device builds (nvcc) and other
+// compilers get FLUIDIZE_HOST_LANES 0 and the callers keep to the scalar path.
+#include "core/mat3.hpp"
+
+#if !defined(__CUDACC__) && !defined(__HIPCC__) && defined(__GNUC__) && defined(__x86_64__)
+#define FLUIDIZE_HOST_LANES 1
+#include <immintrin.h>
+#else
+#define FLUIDIZE_HOST_LANES 0
+#endif
+
+#if FLUIDIZE_HOST_LANES
+namespace fluidize::lanes {
+
+// Four lanes where the build targets AVX (FLUIDIZE_SIMD), two (SSE2, every x86-64) otherwise.
+#if defined(__AVX__)
+#define FLUIDIZE_LANE_BYTES 32
+#else
+#define FLUIDIZE_LANE_BYTES 16
+#endif
+constexpr int width = FLUIDIZE_LANE_BYTES / 8;
+using Real = double __attribute__((vector_size(FLUIDIZE_LANE_BYTES)));
+using Mask = long long __attribute__((vector_size(FLUIDIZE_LANE_BYTES)));  // lane true = all bits set
+
+inline Real broadcast(double a) { return Real{} + a; }
+inline Real select(Mask m, Real a, Real b) { return m ? a : b; }
+inline Mask select(Mask m, Mask a, Mask b) { return m ? a : b; }
+inline bool any(Mask m) {
+  long long bits = 0;
+  for (int k = 0; k < width; ++k) bits |= m[k];
+  return bits != 0;
+}
+inline Real sqrt(Real a) {
+#if defined(__AVX__)
+  return _mm256_sqrt_pd(a);
+#else
+  return _mm_sqrt_pd(a);
+#endif
+}
+// fabs: the sign bit cleared, so -0 and NaN come out as the scalar abs gives them.
+inline Real abs(Real a) {
+  const Mask magnitude = Mask{} + 0x7fffffffffffffffLL;
+  return reinterpret_cast<Real>(reinterpret_cast<Mask>(a) & magnitude);
+}
+// The lane forms of max_with / min_with (core/kokkos_compat.hpp), with the same NaN rule.
+inline Real max_with(Real a, Real b) { return select(b > a, b, a); }
+inline Real min_with(Real a, Real b) { return select(b < a, b, a); }
+
+struct Vec3 {
+  Real x{}, y{}, z{};
+};
+inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec3 operator*(Real s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }
+inline Real dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 select(Mask m, const Vec3& a, const Vec3& b) {
+  return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
+
+// A symmetric 3x3 matrix; products keep Mat3's order of operations (core/mat3.hpp).
+struct Symmetric {
+  Real xx{}, yy{}, zz{}, xy{}, xz{}, yz{};
+};
+inline Vec3 operator*(const Symmetric& a, const Vec3& v) {
+  return {a.xx * v.x + a.xy * v.y + a.xz * v.z, a.xy * v.x + a.yy * v.y + a.yz * v.z,
+          a.xz * v.x + a.yz * v.y + a.zz * v.z};
+}
+
+inline void set_lane(Vec3& a, int k, fluidize::Vec3 v) {
+  a.x[k] = v.x;
+  a.y[k] = v.y;
+  a.z[k] = v.z;
+}
+inline void set_lane(Symmetric& a, int k, const Mat3& m) {
+  a.xx[k] = m(0, 0), a.yy[k] = m(1, 1), a.zz[k] = m(2, 2);
+  a.xy[k] = m(0, 1), a.xz[k] = m(0, 2), a.yz[k] = m(1, 2);
+}
+inline fluidize::Vec3 lane(const Vec3& a, int k) { return {a.x[k], a.y[k], a.z[k]}; }
+
+}  // namespace fluidize::lanes
+#endif

@@ -1,0 +1,200 @@
+#pragma once
+// The pair kernel of spheroid systems (and of any system with cohesion): for each candidate
+// pair, screen -> contact geometry -> contact law (+ van der Waals) -> per-pair buffers.
+// On the host the geometry of the pairs that need a GP solve is found lanes::width at a time
+// (kernels/contact_geometry_lanes.hpp) over chunks of pairs; the lanes give the scalar solve's
+// bits, so the two paths run the same trajectory.
+#include "core/domain.hpp"
+#include "core/lanes.hpp"
+#include "core/mat3.hpp"
+#include "kernels/contact_geometry.hpp"
+#include "kernels/contact_geometry_lanes.hpp"
+#include "kernels/contact_normal.hpp"
+#include "kernels/pair_record.hpp"
+#include "kernels/van_der_waals.hpp"
+
+namespace fluidize {
+
+template <class MemorySpace>
+struct EllipsoidPairForces {
+  template <class T>
+  using View = Kokkos::View<T, MemorySpace>;
+
+  explicit EllipsoidPairForces(const HertzMindlin& contact_law) : law(contact_law) {}
+
+  Box box;
+  double dt = 0;
+  HertzMindlin law;
+  VanDerWaals vdw;
+  bool exact_normal = false;  // contact.normal: minimum_translation
+  int num_pairs = 0;
+  View<int*> first, second;
+  View<double* [3]> x, v, omega;
+  View<int*> shape;
+  View<Shape*> table;
+  View<double* [6]> shape_A, shape_Q;
+  PairRecord<MemorySpace> record;
+  View<double* [3]> vdw_normal;
+  View<int*> cohesive;
+
+  KOKKOS_INLINE_FUNCTION bool cohesion() const { return vdw.hamaker > 0 && vdw.h_max > 0; }
+  KOKKOS_INLINE_FUNCTION double range() const { return cohesion() ? vdw.h_max : 0.0; }  // how far apart a pair still interacts
+  KOKKOS_INLINE_FUNCTION EllipsoidFrame frame(int i) const {
+    return {load_symmetric(shape_A, i), load_symmetric(shape_Q, i)};
+  }
+
+  enum Screen { apart, solve, no_solve };
+
+  // Separating axis along the line of centres: the projections of the two ellipsoids on r have
+  // half-widths sqrt(r^T Q r) / |r|; their gap is a lower bound of the surface gap. Two quadratic
+  // forms reject most candidates of elongated shapes before any Newton solve. The gap is kept
+  // multiplied by |r|, (r^2 - sqrt(r^T Q_i r) - sqrt(r^T Q_j r)), so the test runs for every
+  // candidate without a division. A pair out of reach leaves its buffers cleared here.
+  KOKKOS_FORCEINLINE_FUNCTION Screen screen(int p, Vec3& r) const {
+    const int i = first(p), j = second(p);
+    const Shape& si = table(shape(i));
+    const Shape& sj = table(shape(j));
+    r = box.displacement(load3(x, i), load3(x, j));
+    const bool was_active = record.touching(p) != 0 || cohesive(p) != 0;
+    const double reach = si.bounding_radius + sj.bounding_radius + range();
+    const bool both_spheres = is_sphere(si) && is_sphere(sj);
+    const double r2 = norm2(r);
+    const bool in_bounds = r2 < reach * reach;
+    const double scaled_axis_gap = in_bounds && !both_spheres
+                                       ? r2 - kx::sqrt(stored_quadratic_form(shape_Q, i, r)) -
+                                             kx::sqrt(stored_quadratic_form(shape_Q, j, r))
+                                       : 0.0;
+    const bool out_of_reach =
+        !in_bounds || (!both_spheres && scaled_axis_gap >= (cohesion() ? range() * kx::sqrt(r2) : 0.0));
+    if (out_of_reach) {
+      // Most candidates of elongated shapes end here, before any ContactGeometry is
+      // zero-filled (that alone was a tenth of the kernel).
+      if (was_active) {
+        record.separated(p, true);
+        cohesive(p) = 0;
+        store3(vdw_normal, p, Vec3{});
+      }
+      return apart;
+    }
+    return !both_spheres && scaled_axis_gap < 0 ? solve : no_solve;
+  }
+
+  // The geometry of a screened pair that needs no GP solve: closed-form spheres, or a pair
+  // within the van der Waals range whose line-of-centres gap shows it is not touching.
+  KOKKOS_INLINE_FUNCTION ContactGeometry unsolved_geometry(int p, Vec3 r) const {
+    const Shape& si = table(shape(first(p)));
+    const Shape& sj = table(shape(second(p)));
+    return is_sphere(si) && is_sphere(sj) ? detect_sphere_contact(r, si.semi_axes.x, sj.semi_axes.x)
+                                          : ContactGeometry{};
+  }
+
+  KOKKOS_INLINE_FUNCTION ContactGeometry solved_geometry(int p, Vec3 r) const {
+    return detect_contact(r, frame(first(p)), frame(second(p)), record.warm(p, 0), record.warm(p, 1));
+  }
+
+  // Contact law and cohesion from the pair's geometry g; returns the narrow-phase flags of a
+  // solved pair (iteration-cap hits in the low 32 bits, deep overlaps above).
+  KOKKOS_INLINE_FUNCTION long long finish(int p, Vec3 r, ContactGeometry& g, bool solved) const {
+    const int i = first(p), j = second(p);
+    const Shape& si = table(shape(i));
+    const Shape& sj = table(shape(j));
+    record.touching(p) = 0;
+    cohesive(p) = 0;
+    record.overlap_ratio(p) = 0;
+    Vec3 f_i{}, t_i{}, t_j{};
+    const long long flags = solved ? (g.hit_iteration_cap ? 1LL : 0LL) + (g.deep_overlap ? (1LL << 32) : 0LL) : 0LL;
+    if (solved && exact_normal && g.touching)
+      refine_to_minimum_translation(g, r, load_symmetric(shape_Q, i), load_symmetric(shape_Q, j));
+    const bool both_spheres = is_sphere(si) && is_sphere(sj);
+    const bool in_range = !both_spheres || norm(r) - si.semi_axes.x - sj.semi_axes.x < range() || g.touching;
+    if (g.touching) {
+      record.warm(p, 0) = g.s_i;
+      record.warm(p, 1) = g.s_j;
+      record.touching(p) = 1;
+      record.overlap_ratio(p) = g.overlap / min_with(si.equivalent_diameter, sj.equivalent_diameter);
+      Vec3 spring = load3(record.tangential, p);
+      const PairLoad load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, effective_mass(si, sj),
+                                         load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
+      store3(record.tangential, p, spring);
+      f_i = load.force_i;
+      t_i = load.torque_i;
+      t_j = load.torque_j;
+    } else {
+      store3(record.tangential, p, Vec3{});
+      record.warm(p, 0) = record.warm(p, 1) = -1;
+    }
+    Vec3 next_normal{};
+    if (cohesion() && in_range) {
+      const VdwPairResult w =
+          van_der_waals_pair(vdw, r, frame(i), si.semi_axes, frame(j), sj.semi_axes, g, load3(vdw_normal, p));
+      if (w.active) {
+        f_i += w.force_i;
+        t_i += w.torque_i;
+        t_j += w.torque_j;
+        next_normal = w.normal;
+        cohesive(p) = g.touching ? 0 : 1;
+      }
+    }
+    store3(vdw_normal, p, next_normal);
+    store3(record.force, p, f_i);
+    store3(record.torque_i, p, t_i);
+    store3(record.torque_j, p, t_j);
+    return flags;
+  }
+
+  // One pair (device, and host builds without lanes).
+  KOKKOS_INLINE_FUNCTION void operator()(const int p, long long& flags) const {
+    Vec3 r;
+    const Screen s = screen(p, r);
+    if (s == apart) return;
+    ContactGeometry g = s == solve ? solved_geometry(p, r) : unsolved_geometry(p, r);
+    flags += finish(p, r, g, s == solve);
+  }
+
+#if FLUIDIZE_HOST_LANES
+  // Pairs [chunk * chunk_size, ...) on the host: screened one by one, the GP solves of those
+  // that need one in groups of lanes::width, then the contact law one by one.
+  static constexpr int chunk_size = 64;
+  struct Chunked {};
+  void operator()(Chunked, const int chunk, long long& flags) const {
+    const int begin = chunk * chunk_size;
+    const int end = begin + chunk_size < num_pairs ? begin + chunk_size : num_pairs;
+    int to_solve[chunk_size];
+    Vec3 r[chunk_size];
+    int count = 0;
+    for (int p = begin; p < end; ++p) {
+      Vec3 rp;
+      const Screen s = screen(p, rp);
+      if (s == apart) continue;
+      if (s == solve) {
+        to_solve[count] = p;
+        r[count++] = rp;
+        continue;
+      }
+      ContactGeometry g = unsolved_geometry(p, rp);
+      flags += finish(p, rp, g, false);
+    }
+    for (int first_lane = 0; first_lane < count; first_lane += lanes::width) {
+      const int n = count - first_lane < lanes::width ? count - first_lane : lanes::width;
+      const int* pairs = to_solve + first_lane;
+      int is[lanes::width], js[lanes::width];
+      double warm_i[lanes::width], warm_j[lanes::width];
+      for (int k = 0; k < n; ++k) {
+        is[k] = first(pairs[k]), js[k] = second(pairs[k]);
+        warm_i[k] = record.warm(pairs[k], 0), warm_j[k] = record.warm(pairs[k], 1);
+      }
+      ContactGeometry g[lanes::width];
+      const int deep_lanes = detect_contacts(n, load_lanes(r + first_lane, n), load_symmetric_lanes(shape_A, is, n),
+                                             load_symmetric_lanes(shape_A, js, n), load_lanes(warm_i, n),
+                                             load_lanes(warm_j, n), g);
+      for (int k = 0; k < n; ++k) {
+        if ((deep_lanes >> k) & 1) g[k] = solved_geometry(pairs[k], r[first_lane + k]);
+        flags += finish(pairs[k], r[first_lane + k], g[k], true);
+      }
+    }
+  }
+  int num_chunks() const { return (num_pairs + chunk_size - 1) / chunk_size; }
+#endif
+};
+
+}  // namespace fluidize

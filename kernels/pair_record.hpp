@@ -1,0 +1,59 @@
+#pragma once
+// What the pair kernels compute per candidate pair and keep in per-pair buffers: the contact
+// law's load on the two particles, and the buffers themselves.
+#include <Kokkos_Core.hpp>
+
+#include "core/shape.hpp"
+#include "kernels/hertz_mindlin.hpp"
+
+namespace fluidize {
+
+// What a touching pair's contact law puts on its two particles.
+struct PairLoad {
+  Vec3 force_i, torque_i, torque_j;
+};
+
+// Hertz-Mindlin at a contact point `point` (relative to c_i; r = c_j - c_i), the relative
+// velocity of the two material points there, and the moments of the contact force about both
+// centres. `tangential` is the pair's spring, read and updated.
+KOKKOS_FORCEINLINE_FUNCTION PairLoad contact_load(const HertzMindlin& law, double overlap, double radius,
+                                                  Vec3 normal, Vec3 point, Vec3 r, double m_eff, Vec3 vi, Vec3 vj,
+                                                  Vec3 wi, Vec3 wj, Vec3& tangential, double dt) {
+  const Vec3 arm_i = point;
+  const Vec3 arm_j = point - r;
+  const Vec3 v_rel = vj + cross(wj, arm_j) - vi - cross(wi, arm_i);
+  const ContactResponse c = law.evaluate(overlap, radius, m_eff, normal, v_rel, wi - wj, tangential, dt);
+  tangential = c.tangential_displacement;
+  return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i, cross(arm_j, -c.force_i) - c.rolling_torque_i};
+}
+
+// The per-pair outputs of the pair kernels, indexed by pair.
+template <class MemorySpace>
+struct PairRecord {
+  Kokkos::View<double* [3], MemorySpace> force, torque_i, torque_j, tangential;
+  Kokkos::View<double* [2], MemorySpace> warm;
+  Kokkos::View<double*, MemorySpace> overlap_ratio;
+  Kokkos::View<int*, MemorySpace> touching;
+
+  // A pair not in contact: no force or torque, no tangential history, a cold GP start. A pair
+  // that was not active (touching or cohesive) at the last evaluation already holds exactly that:
+  // the list build zero-fills its buffers and marks the pairs it carries history for as touching.
+  // So only a change is written; most candidates of elongated shapes stay apart step after step,
+  // and clearing them again was a sixth of the spheroid step.
+  KOKKOS_FORCEINLINE_FUNCTION void separated(int p, bool was_active) const {
+    if (!was_active) return;
+    store3(tangential, p, Vec3{});
+    warm(p, 0) = warm(p, 1) = -1;
+    touching(p) = 0;
+    overlap_ratio(p) = 0;
+    store3(force, p, Vec3{});
+    store3(torque_i, p, Vec3{});
+    store3(torque_j, p, Vec3{});
+  }
+};
+
+KOKKOS_INLINE_FUNCTION double effective_mass(const Shape& si, const Shape& sj) {
+  return si.mass * sj.mass / (si.mass + sj.mass);
+}
+
+}  // namespace fluidize
