@@ -135,10 +135,6 @@ struct FilledGeometry {
   Real overlap{}, radius{};
 };
 
-inline lanes::Vec3 cross(const lanes::Vec3& a, const lanes::Vec3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-
 inline Real effective_radius_along(const lanes::Symmetric& Ai, Real inverse_gradient_i, const lanes::Symmetric& Aj,
                                    Real inverse_gradient_j, const lanes::Vec3& d) {
   const Real ax = lanes::abs(d.x), ay = lanes::abs(d.y), az = lanes::abs(d.z);
@@ -167,7 +163,7 @@ inline FilledGeometry fill_from_deepest_points(const lanes::Vec3& r, const lanes
   const lanes::Vec3 up{zero, zero, lanes::broadcast(1)};
   FilledGeometry f;
   f.normal = lanes::select(has_direction, (1.0 / lanes::sqrt(dot(difference, difference))) * difference, up);
-  f.point = lanes::broadcast(0.5) * (Pi + Pj);
+  f.point = 0.5 * (Pi + Pj);
   f.overlap = dot(Pi - Pj, f.normal);
   f.radius = effective_radius_along(Ai, inverse_gradient_i, Aj, inverse_gradient_j,
                                     lanes::select(has_direction, difference, f.normal));

@@ -10,6 +10,7 @@
 #include "kernels/ellipsoid_pair_forces.hpp"
 #include "kernels/ellipsoid.hpp"
 #include "kernels/particle_order.hpp"
+#include "kernels/sphere_pair_forces.hpp"
 #include "kernels/rigid_rotation.hpp"
 #include "kernels/wall_contact.hpp"
 
@@ -313,55 +314,34 @@ void DemSolver<ExecSpace>::compute_pair_forces() {
     compute_ellipsoid_pair_forces();
 }
 
-// Spheres without cohesion: the closed-form contact of detect_sphere_contact, written out so
-// that a pair carries no ContactGeometry (zero-filling it was a tenth of the sphere step) and no
-// van der Waals buffers, which stay at their zero allocation.
 template <class ExecSpace>
 void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
-  const Box box = params_.box;
-  const double dt = params_.dt;
-  const HertzMindlin law = law_;
-  auto first = list_.first;
-  auto second = list_.second;
-  auto x = particles_.position;
-  auto v = particles_.velocity;
-  auto shape = particles_.shape;
-  auto table = shapes_.device;
-  const PairRecord<memory_space> record{pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
-                                       pair_warm_start_, pair_overlap_ratio_, pair_touching_};
-  auto omega = angular_velocity_;
-  auto sphere_pairs = sphere_pairs_;
-  const int num_shapes = shapes_.size();
-  Kokkos::parallel_for(
-      "dem::sphere_pair_forces", Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>(0, list_.num_pairs()), KOKKOS_LAMBDA(const int p) {
-        const int i = first(p), j = second(p);
-        const Shape& si = table(shape(i));
-        const Shape& sj = table(shape(j));
-        const Vec3 r = box.displacement(load3(x, i), load3(x, j));
-        const double radius_i = si.semi_axes.x, radius_j = sj.semi_axes.x;
-        const double reach = si.bounding_radius + sj.bounding_radius;
-        const double distance2 = norm2(r);
-        const double distance = kx::sqrt(distance2);
-        const double overlap = radius_i + radius_j - distance;
-        if (distance2 < reach * reach && overlap > 0 && distance > 0) {
-          const Vec3 n = r / distance;
-          const Vec3 point = 0.5 * (radius_i * n + (r - radius_j * n));
-          const SpherePair& pair = sphere_pairs(shape(i) * num_shapes + shape(j));
-          Vec3 spring = load3(record.tangential, p);
-          const PairLoad load = contact_load(law, overlap, pair.radius, n, point, r, pair.mass, load3(v, i),
-                                             load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
-          store3(record.tangential, p, spring);
-          // The GP roots of a sphere contact are never solved for: the history keeps them at 0.
-          record.warm(p, 0) = record.warm(p, 1) = 0;
-          record.touching(p) = 1;
-          record.overlap_ratio(p) = overlap / min_with(si.equivalent_diameter, sj.equivalent_diameter);
-          store3(record.force, p, load.force_i);
-          store3(record.torque_i, p, load.torque_i);
-          store3(record.torque_j, p, load.torque_j);
-        } else {
-          record.separated(p, record.touching(p) != 0);
-        }
-      });
+  SpherePairForces<memory_space> kernel(law_);
+  kernel.box = params_.box;
+  kernel.dt = params_.dt;
+  kernel.num_pairs = list_.num_pairs();
+  kernel.first = list_.first;
+  kernel.second = list_.second;
+  kernel.x = particles_.position;
+  kernel.v = particles_.velocity;
+  kernel.omega = angular_velocity_;
+  kernel.shape = particles_.shape;
+  kernel.table = shapes_.device;
+  kernel.record = {pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
+                   pair_warm_start_, pair_overlap_ratio_, pair_touching_};
+  kernel.sphere_pairs = sphere_pairs_;
+  kernel.num_shapes = shapes_.size();
+#if FLUIDIZE_HOST_LANES
+  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible) {
+    using Chunked = typename SpherePairForces<memory_space>::Chunked;
+    Kokkos::parallel_for("dem::sphere_pair_forces_lanes",
+                         Kokkos::RangePolicy<ExecSpace, Chunked, Kokkos::Schedule<Kokkos::Dynamic>>(0, kernel.num_chunks()),
+                         kernel);
+    return;
+  }
+#endif
+  Kokkos::parallel_for("dem::sphere_pair_forces",
+                       Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>(0, kernel.num_pairs), kernel);
 }
 
 template <class ExecSpace>

@@ -15,6 +15,7 @@
 #include "kernels/contact_normal.hpp"
 #include "kernels/hertz_mindlin.hpp"
 #include "kernels/neighbor_list.hpp"
+#include "kernels/pair_record.hpp"
 #include "kernels/orientation_frames.hpp"
 #include "kernels/step_timers.hpp"
 #include "kernels/van_der_waals.hpp"
@@ -55,13 +56,6 @@ struct DemDiagnostics {
   long long iteration_cap_hits = 0; // cumulative narrow-phase pairs that hit the Newton cap
   long long deep_overlaps = 0;      // cumulative pairs with a centre inside the other particle
   int first_non_finite = -1;        // a particle with a non-finite position/velocity/force, or -1
-};
-
-// Constants of a contact between two sphere shapes: the Hertz radius R* = R_i R_j / (R_i + R_j)
-// and the effective mass m_ij.
-struct SpherePair {
-  double radius = 0;
-  double mass = 0;
 };
 
 // Everything needed to continue a run bitwise: the particle state, the pair list's reference

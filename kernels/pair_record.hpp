@@ -8,6 +8,13 @@
 
 namespace fluidize {
 
+// Constants of a contact between two sphere shapes: the Hertz radius R* = R_i R_j / (R_i + R_j)
+// and the effective mass m_ij.
+struct SpherePair {
+  double radius = 0;
+  double mass = 0;
+};
+
 // What a touching pair's contact law puts on its two particles.
 struct PairLoad {
   Vec3 force_i, torque_i, torque_j;

@@ -2,11 +2,15 @@
 // invariances a contact law must have. Every evaluation runs on TEST_EXECSPACE.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <random>
 #include <vector>
 
 #include "core/quaternion.hpp"
+#include "kernels/contact_load_lanes.hpp"
 #include "kernels/hertz_mindlin.hpp"
 #include "tests/test_harness.hpp"
 
@@ -577,3 +581,88 @@ TEST(HertzMindlinInvariance, SwappingBodiesAndRotatingTheFrame) {
 }
 
 }  // namespace
+
+// ---- the law for several contacts in SIMD lanes (host) ----
+#if FLUIDIZE_HOST_LANES
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(Vec3 a, Vec3 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
+
+struct LawInput {
+  double overlap, radius, mass;
+  Vec3 normal, point, r, v_i, v_j, w_i, w_j, tangential;
+};
+
+}  // namespace
+
+// Each lane must give contact_load's bits whatever shares its register: sticking and sliding
+// contacts, no history and no slip (|delta_t| = 0), history along the normal, a fast separation
+// that the clip at zero force decides, no relative rotation.
+TEST(HertzMindlinLanes, LanesEqualTheScalarLawBitwise) {
+  namespace lanes = fluidize::lanes;
+  const HertzMindlin law(test_material(0.3, 0.3));
+  const double dt = 2e-6, R = 5e-4;
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> unit(-1, 1), fraction(0, 1);
+  auto random_vec = [&](double scale) { return scale * Vec3{unit(rng), unit(rng), unit(rng)}; };
+  std::vector<LawInput> contacts;
+  int kinds[5] = {0, 0, 0, 0, 0};
+  for (int c = 0; c < 400; ++c) {
+    LawInput in;
+    in.overlap = R * std::pow(10.0, -5 + 3 * fraction(rng));
+    in.radius = R * (0.3 + fraction(rng));
+    in.mass = 1e-7 * (0.5 + fraction(rng));
+    in.normal = fluidize::normalized(random_vec(1));
+    in.r = (2 * R - in.overlap) * in.normal;
+    in.point = 0.5 * in.r + random_vec(1e-3 * R);
+    in.v_i = random_vec(0.1), in.v_j = random_vec(0.1);
+    in.w_i = random_vec(50), in.w_j = random_vec(50);
+    const double limit = slip_limit(test_material(0.3, 0.3), in.overlap);
+    const int kind = c % 5;
+    ++kinds[kind];
+    if (kind == 0) in.tangential = random_vec(0.3 * limit);  // sticking
+    if (kind == 1) in.tangential = random_vec(3 * limit);    // sliding
+    if (kind == 2) in.v_i = in.v_j, in.w_i = in.w_j = Vec3{}, in.tangential = Vec3{};  // no slip, no history
+    if (kind == 3) in.tangential = 0.5 * limit * in.normal;  // along n: no tangent direction survives
+    if (kind == 4) in.v_j = in.v_i + 10.0 * in.normal, in.w_j = in.w_i;  // separating fast: clipped to 0
+    contacts.push_back(in);
+  }
+  std::shuffle(contacts.begin(), contacts.end(), rng);
+  int compared = 0, sliding = 0, clipped = 0;
+  for (size_t first = 0; first + lanes::width <= contacts.size(); first += lanes::width) {
+    fluidize::contact_lanes::ContactInput c;
+    for (int k = 0; k < lanes::width; ++k) {
+      const LawInput& in = contacts[first + k];
+      c.overlap[k] = in.overlap, c.radius[k] = in.radius, c.effective_mass[k] = in.mass;
+      lanes::set_lane(c.normal, k, in.normal), lanes::set_lane(c.point, k, in.point), lanes::set_lane(c.r, k, in.r);
+      lanes::set_lane(c.v_i, k, in.v_i), lanes::set_lane(c.v_j, k, in.v_j);
+      lanes::set_lane(c.w_i, k, in.w_i), lanes::set_lane(c.w_j, k, in.w_j);
+      lanes::set_lane(c.tangential, k, in.tangential);
+    }
+    const fluidize::contact_lanes::LoadLanes got = fluidize::contact_loads(law, c, dt);
+    for (int k = 0; k < lanes::width; ++k) {
+      const LawInput& in = contacts[first + k];
+      Vec3 spring = in.tangential;
+      const fluidize::PairLoad want = fluidize::contact_load(law, in.overlap, in.radius, in.normal, in.point, in.r,
+                                                             in.mass, in.v_i, in.v_j, in.w_i, in.w_j, spring, dt);
+      const ContactResponse full = law.evaluate(in.overlap, in.radius, in.mass, in.normal,
+                                                in.v_j + fluidize::cross(in.w_j, in.point - in.r) - in.v_i -
+                                                    fluidize::cross(in.w_i, in.point),
+                                                in.w_i - in.w_j, in.tangential, dt);
+      EXPECT_TRUE(same_bits(lanes::lane(got.force_i, k), want.force_i)) << "contact " << first + k;
+      EXPECT_TRUE(same_bits(lanes::lane(got.torque_i, k), want.torque_i)) << "contact " << first + k;
+      EXPECT_TRUE(same_bits(lanes::lane(got.torque_j, k), want.torque_j)) << "contact " << first + k;
+      EXPECT_TRUE(same_bits(lanes::lane(c.tangential, k), spring)) << "contact " << first + k;
+      sliding += full.sliding;
+      clipped += full.normal_force == 0;
+      ++compared;
+    }
+  }
+  std::printf("[ lanes ] width %d: %d contacts compared bitwise, %d sliding, %d clipped\n", lanes::width, compared,
+              sliding, clipped);
+  EXPECT_GT(sliding, compared / 10);
+  EXPECT_GT(clipped, compared / 10);
+  EXPECT_GT(compared - sliding, compared / 3);
+}
+#endif

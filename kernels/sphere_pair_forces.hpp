@@ -1,0 +1,133 @@
+#pragma once
+// The pair kernel of all-sphere systems without cohesion: the closed-form contact of
+// detect_sphere_contact written out, so that a pair carries no ContactGeometry (zero-filling it
+// was a tenth of the sphere step) and no van der Waals buffers, which stay at their zero
+// allocation. On the host the contact law runs lanes::width contacts at a time
+// (kernels/contact_load_lanes.hpp) over chunks of pairs, with the scalar law's bits.
+#include "core/domain.hpp"
+#include "core/lanes.hpp"
+#include "kernels/contact_load_lanes.hpp"
+#include "kernels/pair_record.hpp"
+
+namespace fluidize {
+
+template <class MemorySpace>
+struct SpherePairForces {
+  template <class T>
+  using View = Kokkos::View<T, MemorySpace>;
+
+  explicit SpherePairForces(const HertzMindlin& contact_law) : law(contact_law) {}
+
+  Box box;
+  double dt = 0;
+  HertzMindlin law;
+  int num_pairs = 0;
+  View<int*> first, second;
+  View<double* [3]> x, v, omega;
+  View<int*> shape;
+  View<Shape*> table;
+  PairRecord<MemorySpace> record;
+  View<SpherePair*> sphere_pairs;  // per (shape_i, shape_j)
+  int num_shapes = 0;
+
+  // A touching pair's geometry, or false (and the pair's buffers cleared) if it is apart.
+  struct Touch {
+    Vec3 r, normal, point;
+    double overlap = 0;
+  };
+  KOKKOS_FORCEINLINE_FUNCTION bool touch(int p, Touch& t) const {
+    const int i = first(p), j = second(p);
+    const Shape& si = table(shape(i));
+    const Shape& sj = table(shape(j));
+    t.r = box.displacement(load3(x, i), load3(x, j));
+    const double radius_i = si.semi_axes.x, radius_j = sj.semi_axes.x;
+    const double reach = si.bounding_radius + sj.bounding_radius;
+    const double distance2 = norm2(t.r);
+    const double distance = kx::sqrt(distance2);
+    t.overlap = radius_i + radius_j - distance;
+    if (distance2 < reach * reach && t.overlap > 0 && distance > 0) {
+      t.normal = t.r / distance;
+      t.point = 0.5 * (radius_i * t.normal + (t.r - radius_j * t.normal));
+      return true;
+    }
+    record.separated(p, record.touching(p) != 0);
+    return false;
+  }
+
+  KOKKOS_FORCEINLINE_FUNCTION const SpherePair& constants(int p) const {
+    return sphere_pairs(shape(first(p)) * num_shapes + shape(second(p)));
+  }
+
+  // Everything but the load itself, which the caller stores.
+  KOKKOS_FORCEINLINE_FUNCTION void mark_touching(int p, double overlap) const {
+    // The GP roots of a sphere contact are never solved for: the history keeps them at 0.
+    record.warm(p, 0) = record.warm(p, 1) = 0;
+    record.touching(p) = 1;
+    record.overlap_ratio(p) = overlap / min_with(table(shape(first(p))).equivalent_diameter,
+                                                 table(shape(second(p))).equivalent_diameter);
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int p) const {
+    Touch t;
+    if (!touch(p, t)) return;
+    const int i = first(p), j = second(p);
+    const SpherePair& pair = constants(p);
+    Vec3 spring = load3(record.tangential, p);
+    const PairLoad load = contact_load(law, t.overlap, pair.radius, t.normal, t.point, t.r, pair.mass, load3(v, i),
+                                       load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
+    store3(record.tangential, p, spring);
+    mark_touching(p, t.overlap);
+    store3(record.force, p, load.force_i);
+    store3(record.torque_i, p, load.torque_i);
+    store3(record.torque_j, p, load.torque_j);
+  }
+
+#if FLUIDIZE_HOST_LANES
+  // Pairs [chunk * chunk_size, ...) on the host: screened one by one, the contact law of the
+  // touching ones in groups of lanes::width.
+  static constexpr int chunk_size = 64;
+  struct Chunked {};
+  void operator()(Chunked, const int chunk) const {
+    const int begin = chunk * chunk_size;
+    const int end = begin + chunk_size < num_pairs ? begin + chunk_size : num_pairs;
+    int touching[chunk_size + lanes::width];
+    contact_lanes::ContactInput in[chunk_size / lanes::width];
+    int count = 0;
+    for (int p = begin; p < end; ++p) {
+      Touch t;
+      if (!touch(p, t)) continue;
+      const int i = first(p), j = second(p);
+      const SpherePair& pair = constants(p);
+      contact_lanes::ContactInput& c = in[count / lanes::width];
+      const int k = count % lanes::width;
+      c.overlap[k] = t.overlap, c.radius[k] = pair.radius, c.effective_mass[k] = pair.mass;
+      lanes::set_lane(c.normal, k, t.normal);
+      lanes::set_lane(c.point, k, t.point);
+      lanes::set_lane(c.r, k, t.r);
+      lanes::set_lane(c.v_i, k, load3(v, i));
+      lanes::set_lane(c.v_j, k, load3(v, j));
+      lanes::set_lane(c.w_i, k, load3(omega, i));
+      lanes::set_lane(c.w_j, k, load3(omega, j));
+      lanes::set_lane(c.tangential, k, load3(record.tangential, p));
+      touching[count++] = p;
+    }
+    // The last group's unused lanes repeat a contact of this chunk; their results are dropped.
+    if (count % lanes::width)
+      for (int k = count % lanes::width; k < lanes::width; ++k) contact_lanes::copy_lane(in[count / lanes::width], k, 0);
+    for (int g = 0; g * lanes::width < count; ++g) {
+      const contact_lanes::LoadLanes load = contact_loads(law, in[g], dt);
+      for (int k = 0; k < lanes::width && g * lanes::width + k < count; ++k) {
+        const int p = touching[g * lanes::width + k];
+        store3(record.tangential, p, lanes::lane(in[g].tangential, k));
+        mark_touching(p, in[g].overlap[k]);
+        store3(record.force, p, lanes::lane(load.force_i, k));
+        store3(record.torque_i, p, lanes::lane(load.torque_i, k));
+        store3(record.torque_j, p, lanes::lane(load.torque_j, k));
+      }
+    }
+  }
+  int num_chunks() const { return (num_pairs + chunk_size - 1) / chunk_size; }
+#endif
+};
+
+}  // namespace fluidize
