@@ -51,8 +51,10 @@ inline Real abs(Real a) {
 inline Real max_with(Real a, Real b) { return select(b > a, b, a); }
 inline Real min_with(Real a, Real b) { return select(b < a, b, a); }
 
+// No default member initializers: a kernel's local arrays of lanes would be zero-filled on every
+// call (a memset of 14 KB per chunk of sphere pairs). Vec3{} is still zero.
 struct Vec3 {
-  Real x{}, y{}, z{};
+  Real x, y, z;
 };
 inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
@@ -69,7 +71,7 @@ inline Vec3 select(Mask m, const Vec3& a, const Vec3& b) {
 
 // A symmetric 3x3 matrix; products keep Mat3's order of operations (core/mat3.hpp).
 struct Symmetric {
-  Real xx{}, yy{}, zz{}, xy{}, xz{}, yz{};
+  Real xx, yy, zz, xy, xz, yz;
 };
 inline Vec3 operator*(const Symmetric& a, const Vec3& v) {
   return {a.xx * v.x + a.xy * v.y + a.xz * v.z, a.xy * v.x + a.yy * v.y + a.yz * v.z,

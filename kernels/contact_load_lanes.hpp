@@ -15,7 +15,7 @@ namespace contact_lanes {
 
 // What contact_load takes per contact, in lanes; tangential is read and updated.
 struct ContactInput {
-  lanes::Real overlap{}, radius{}, effective_mass{};
+  lanes::Real overlap, radius, effective_mass;
   lanes::Vec3 normal, point, r, v_i, v_j, w_i, w_j, tangential;
 };
 
