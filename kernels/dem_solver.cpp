@@ -8,6 +8,7 @@
 #include "kernels/contact_geometry.hpp"
 #include "kernels/deterministic_sum.hpp"
 #include "kernels/ellipsoid_pair_forces.hpp"
+#include "kernels/kick_and_drift.hpp"
 #include "kernels/ellipsoid.hpp"
 #include "kernels/particle_order.hpp"
 #include "kernels/sphere_pair_forces.hpp"
@@ -44,12 +45,6 @@ WallSet make_walls(const Box& box) {
 // A stored GP root of the pair (i, j) as the root of (j, i): s -> 1 - s. The markers outside
 // (0, 1) (-1: cold start; 0: a sphere pair's unused roots) stay as they are.
 KOKKOS_INLINE_FUNCTION double mirrored_root(double s) { return (s > 0 && s < 1) ? 1 - s : s; }
-
-// v + dt/2 f/m, the half kick of velocity Verlet.
-KOKKOS_FORCEINLINE_FUNCTION Vec3 half_kick(Vec3 v, Vec3 f, double half_dt, double mass) {
-  const double inv_m = 1.0 / mass;
-  return v + (half_dt * inv_m) * f;
-}
 
 bool all_spheres(const std::vector<Shape>& shapes) {
   for (const Shape& s : shapes)
@@ -177,39 +172,29 @@ void DemSolver<ExecSpace>::step() {
 template <class ExecSpace>
 void DemSolver<ExecSpace>::kick_and_drift() {
   PhaseTimer<ExecSpace> t(timers_.integration);
-  const double dt = params_.dt;
-  const double half_dt = 0.5 * dt;
-  const Box box = params_.box;
-  const OrientationFrames<memory_space> frames = orientation_frames();
-  auto x = particles_.position;
-  auto v = particles_.velocity;
-  auto q = particles_.quaternion;
-  auto L = particles_.angular_momentum;
-  auto f = particles_.force;
-  auto torque = particles_.torque;
-  auto shape = particles_.shape;
-  auto table = shapes_.device;
-  Kokkos::parallel_for(
-      "dem::kick_and_drift", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()), KOKKOS_LAMBDA(const int i) {
-        const Shape& s = table(shape(i));
-        const Vec3 vi = half_kick(load3(v, i), load3(f, i), half_dt, s.mass);
-        const Vec3 Li = load3(L, i) + half_dt * load3(torque, i);
-        store3(v, i, vi);
-        store3(L, i, Li);
-        store3(x, i, box.wrap(load3(x, i) + dt * vi));
-        Quat qi = load_quat(q, i);
-        if (is_sphere(s)) {
-          // Isotropic inertia: free rotation is a uniform turn about L, one rotation (and one
-          // sincos) instead of the five of the splitting.
-          const double l = norm(Li);
-          if (l > 0) qi = axis_angle(Li / l, l / s.inertia.x * dt) * qi;
-        } else {
-          qi = rotate_free(qi, Li, s.inertia, dt);
-        }
-        qi = normalized(qi);
-        store_quat(q, i, qi);
-        frames.store(i, qi, Li, s);
-      });
+  KickAndDrift<memory_space> kernel;
+  kernel.dt = params_.dt;
+  kernel.half_dt = 0.5 * params_.dt;
+  kernel.box = params_.box;
+  kernel.frames = orientation_frames();
+  kernel.x = particles_.position;
+  kernel.v = particles_.velocity;
+  kernel.L = particles_.angular_momentum;
+  kernel.f = particles_.force;
+  kernel.torque = particles_.torque;
+  kernel.q = particles_.quaternion;
+  kernel.shape = particles_.shape;
+  kernel.table = shapes_.device;
+  kernel.num_particles = particles_.size();
+#if FLUIDIZE_HOST_LANES
+  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible) {
+    using Grouped = typename KickAndDrift<memory_space>::Grouped;
+    Kokkos::parallel_for("dem::kick_and_drift_lanes", Kokkos::RangePolicy<ExecSpace, Grouped>(0, kernel.num_groups()),
+                         kernel);
+    return;
+  }
+#endif
+  Kokkos::parallel_for("dem::kick_and_drift", Kokkos::RangePolicy<ExecSpace>(0, kernel.num_particles), kernel);
 }
 
 template <class ExecSpace>

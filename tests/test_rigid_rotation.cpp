@@ -6,10 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <random>
+#include <type_traits>
 #include <vector>
 
 #include "core/shape.hpp"
 #include "core/small_angle.hpp"
+#include "kernels/kick_and_drift.hpp"
 #include "kernels/rigid_rotation.hpp"
 #include "tests/test_harness.hpp"
 
@@ -234,3 +238,88 @@ TEST(RigidRotation, SmallAngleSinCosMatchesLibm) {
 }
 
 }  // namespace
+
+// ---- the first half step for groups of particles in SIMD lanes (host) ----
+#if FLUIDIZE_HOST_LANES
+namespace {
+
+using HostKick = fluidize::KickAndDrift<Kokkos::HostSpace>;
+
+template <class View>
+bool same_bits(const View& a, const View& b) {
+  return a.span() == b.span() && (a.span() == 0 || std::memcmp(a.data(), b.data(), a.span() * sizeof(double)) == 0);
+}
+
+// n particles: spheres and spheroids of two sizes in runs of 1 to 6, so that groups are all
+// spheres, all spheroids or mixed; random forces, torques and spins, a few fast enough that a
+// turn leaves the sin/cos polynomial's range; some outside the periodic box.
+HostKick random_particles(int n, bool shape_matrices, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const std::vector<fluidize::Shape> shapes = {fluidize::make_spheroid(1e-3, 1.0, 1350), fluidize::make_spheroid(1e-3, 2.5, 1350),
+                                               fluidize::make_spheroid(6e-4, 1.0, 2500), fluidize::make_spheroid(6e-4, 0.4, 2500)};
+  HostKick k;
+  k.dt = 3e-6, k.half_dt = 1.5e-6;
+  k.box.lo = {0, 0, 0}, k.box.hi = {0.02, 0.006, 0.2}, k.box.periodic_y = true;
+  k.num_particles = n;
+  k.x = HostKick::View<double* [3]>("x", n), k.v = HostKick::View<double* [3]>("v", n);
+  k.L = HostKick::View<double* [3]>("L", n), k.f = HostKick::View<double* [3]>("f", n);
+  k.torque = HostKick::View<double* [3]>("t", n), k.q = HostKick::View<double* [4]>("q", n);
+  k.shape = HostKick::View<int*>("shape", n);
+  k.table = HostKick::View<fluidize::Shape*>("table", shapes.size());
+  for (size_t s = 0; s < shapes.size(); ++s) k.table(s) = shapes[s];
+  k.frames = {HostKick::View<double* [6]>("A", n), HostKick::View<double* [6]>("Q", n), HostKick::View<double* [3]>("w", n),
+              shape_matrices};
+  int kind = 0, run = 0;
+  for (int i = 0; i < n; ++i) {
+    if (run-- <= 0) kind = static_cast<int>(rng() % 4), run = static_cast<int>(rng() % 6);
+    const fluidize::Shape& s = shapes[kind];
+    k.shape(i) = kind;
+    const double spin = i % 37 == 0 ? 3e5 : 100;  // rad/s: 3e5 turns 0.9 rad per step
+    for (int c = 0; c < 3; ++c) {
+      k.x(i, c) = k.box.hi[c] * (0.5 + 0.6 * unit(rng));
+      k.v(i, c) = unit(rng);
+      k.f(i, c) = s.mass * 100 * unit(rng);
+      k.L(i, c) = s.inertia[c] * spin * unit(rng);
+      k.torque(i, c) = s.inertia[c] * 1e5 * unit(rng);
+    }
+    const Quat q = fluidize::normalized(Quat{unit(rng), unit(rng), unit(rng), unit(rng)});
+    k.q(i, 0) = q.w, k.q(i, 1) = q.x, k.q(i, 2) = q.y, k.q(i, 3) = q.z;
+    if (i % 11 == 0) k.L(i, 0) = k.L(i, 1) = k.L(i, 2) = 0;  // at rest: no turn
+  }
+  return k;
+}
+
+HostKick deep_copy_of(const HostKick& a) {
+  HostKick b = a;
+  auto copy = [](auto& view) {
+    std::decay_t<decltype(view)> c(view.label(), view.extent(0));
+    Kokkos::deep_copy(c, view);
+    view = c;
+  };
+  copy(b.x), copy(b.v), copy(b.L), copy(b.f), copy(b.torque), copy(b.q);
+  copy(b.frames.A), copy(b.frames.Q), copy(b.frames.angular_velocity);
+  return b;
+}
+
+}  // namespace
+
+TEST(RigidRotation, KickAndDriftLanesEqualTheScalarStepBitwise) {
+  std::mt19937_64 rng(29);
+  for (bool shape_matrices : {true, false}) {
+    const int n = 203;  // not a multiple of the width: a partial last group
+    HostKick scalar = random_particles(n, shape_matrices, rng);
+    HostKick grouped = deep_copy_of(scalar);
+    for (int step = 0; step < 3; ++step) {
+      for (int i = 0; i < n; ++i) scalar(i);
+      for (int g = 0; g < grouped.num_groups(); ++g) grouped(HostKick::Grouped{}, g);
+    }
+    EXPECT_TRUE(same_bits(scalar.x, grouped.x));
+    EXPECT_TRUE(same_bits(scalar.v, grouped.v));
+    EXPECT_TRUE(same_bits(scalar.L, grouped.L));
+    EXPECT_TRUE(same_bits(scalar.q, grouped.q));
+    EXPECT_TRUE(same_bits(scalar.frames.angular_velocity, grouped.frames.angular_velocity));
+    EXPECT_TRUE(same_bits(scalar.frames.A, grouped.frames.A));
+    EXPECT_TRUE(same_bits(scalar.frames.Q, grouped.frames.Q));
+  }
+}
+#endif
