@@ -9,6 +9,7 @@
 #include "core/mat3.hpp"
 #include "kernels/contact_geometry.hpp"
 #include "kernels/contact_geometry_lanes.hpp"
+#include "kernels/contact_load_lanes.hpp"
 #include "kernels/contact_normal.hpp"
 #include "kernels/pair_record.hpp"
 #include "kernels/van_der_waals.hpp"
@@ -92,9 +93,17 @@ struct EllipsoidPairForces {
     return detect_contact(r, frame(first(p)), frame(second(p)), record.warm(p, 0), record.warm(p, 1));
   }
 
+  // contact.normal: minimum_translation replaces a solved contact's GP normal and overlap.
+  KOKKOS_INLINE_FUNCTION void refine(int p, Vec3 r, ContactGeometry& g) const {
+    if (exact_normal && g.touching)
+      refine_to_minimum_translation(g, r, load_symmetric(shape_Q, first(p)), load_symmetric(shape_Q, second(p)));
+  }
+
   // Contact law and cohesion from the pair's geometry g; returns the narrow-phase flags of a
-  // solved pair (iteration-cap hits in the low 32 bits, deep overlaps above).
-  KOKKOS_INLINE_FUNCTION long long finish(int p, Vec3 r, ContactGeometry& g, bool solved) const {
+  // solved pair (iteration-cap hits in the low 32 bits, deep overlaps above). `load`, if given,
+  // is the contact law's result for a touching g, with `spring` its updated history.
+  KOKKOS_INLINE_FUNCTION long long finish(int p, Vec3 r, const ContactGeometry& g, bool solved,
+                                          const PairLoad* load = nullptr, Vec3 spring = {}) const {
     const int i = first(p), j = second(p);
     const Shape& si = table(shape(i));
     const Shape& sj = table(shape(j));
@@ -103,8 +112,6 @@ struct EllipsoidPairForces {
     record.overlap_ratio(p) = 0;
     Vec3 f_i{}, t_i{}, t_j{};
     const long long flags = solved ? (g.hit_iteration_cap ? 1LL : 0LL) + (g.deep_overlap ? (1LL << 32) : 0LL) : 0LL;
-    if (solved && exact_normal && g.touching)
-      refine_to_minimum_translation(g, r, load_symmetric(shape_Q, i), load_symmetric(shape_Q, j));
     const bool both_spheres = is_sphere(si) && is_sphere(sj);
     const bool in_range = !both_spheres || norm(r) - si.semi_axes.x - sj.semi_axes.x < range() || g.touching;
     if (g.touching) {
@@ -112,13 +119,17 @@ struct EllipsoidPairForces {
       record.warm(p, 1) = g.s_j;
       record.touching(p) = 1;
       record.overlap_ratio(p) = g.overlap / min_with(si.equivalent_diameter, sj.equivalent_diameter);
-      Vec3 spring = load3(record.tangential, p);
-      const PairLoad load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, effective_mass(si, sj),
-                                         load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
+      PairLoad scalar_load;
+      if (!load) {
+        spring = load3(record.tangential, p);
+        scalar_load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, effective_mass(si, sj),
+                                   load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
+        load = &scalar_load;
+      }
       store3(record.tangential, p, spring);
-      f_i = load.force_i;
-      t_i = load.torque_i;
-      t_j = load.torque_j;
+      f_i = load->force_i;
+      t_i = load->torque_i;
+      t_j = load->torque_j;
     } else {
       store3(record.tangential, p, Vec3{});
       record.warm(p, 0) = record.warm(p, 1) = -1;
@@ -148,6 +159,7 @@ struct EllipsoidPairForces {
     const Screen s = screen(p, r);
     if (s == apart) return;
     ContactGeometry g = s == solve ? solved_geometry(p, r) : unsolved_geometry(p, r);
+    if (s == solve) refine(p, r, g);
     flags += finish(p, r, g, s == solve);
   }
 
@@ -156,6 +168,18 @@ struct EllipsoidPairForces {
   // that need one in groups of lanes::width, then the contact law one by one.
   static constexpr int chunk_size = 64;
   struct Chunked {};
+  void set_contact_lane(contact_lanes::ContactInput& c, int k, int p, Vec3 r, const ContactGeometry& g) const {
+    const int i = first(p), j = second(p);
+    c.overlap[k] = g.overlap, c.radius[k] = g.radius, c.effective_mass[k] = effective_mass(table(shape(i)), table(shape(j)));
+    lanes::set_lane(c.normal, k, g.normal);
+    lanes::set_lane(c.point, k, g.point);
+    lanes::set_lane(c.r, k, r);
+    lanes::set_lane(c.v_i, k, load3(v, i));
+    lanes::set_lane(c.v_j, k, load3(v, j));
+    lanes::set_lane(c.w_i, k, load3(omega, i));
+    lanes::set_lane(c.w_j, k, load3(omega, j));
+    lanes::set_lane(c.tangential, k, load3(record.tangential, p));
+  }
   void operator()(Chunked, const int chunk, long long& flags) const {
     const int begin = chunk * chunk_size;
     const int end = begin + chunk_size < num_pairs ? begin + chunk_size : num_pairs;
@@ -174,6 +198,8 @@ struct EllipsoidPairForces {
       ContactGeometry g = unsolved_geometry(p, rp);
       flags += finish(p, rp, g, false);
     }
+    // Out of the loop: ContactGeometry's initialisers would zero-fill it once per group.
+    ContactGeometry g[lanes::width];
     for (int first_lane = 0; first_lane < count; first_lane += lanes::width) {
       const int n = count - first_lane < lanes::width ? count - first_lane : lanes::width;
       const int* pairs = to_solve + first_lane;
@@ -183,13 +209,29 @@ struct EllipsoidPairForces {
         is[k] = first(pairs[k]), js[k] = second(pairs[k]);
         warm_i[k] = record.warm(pairs[k], 0), warm_j[k] = record.warm(pairs[k], 1);
       }
-      ContactGeometry g[lanes::width];
       const int deep_lanes = detect_contacts(n, load_lanes(r + first_lane, n), load_symmetric_lanes(shape_A, is, n),
                                              load_symmetric_lanes(shape_A, js, n), load_lanes(warm_i, n),
                                              load_lanes(warm_j, n), g);
+      // The contact law of the touching lanes side by side too; other lanes repeat one of them.
+      contact_lanes::ContactInput c;
+      int touching = -1;
       for (int k = 0; k < n; ++k) {
         if ((deep_lanes >> k) & 1) g[k] = solved_geometry(pairs[k], r[first_lane + k]);
-        flags += finish(pairs[k], r[first_lane + k], g[k], true);
+        refine(pairs[k], r[first_lane + k], g[k]);
+        if (!g[k].touching) continue;
+        set_contact_lane(c, k, pairs[k], r[first_lane + k], g[k]);
+        touching = k;
+      }
+      if (touching >= 0) {
+        for (int k = 0; k < lanes::width; ++k)
+          if (k >= n || !g[k].touching) contact_lanes::copy_lane(c, k, touching);
+        const contact_lanes::LoadLanes loads = contact_loads(law, c, dt);
+        for (int k = 0; k < n; ++k) {
+          const PairLoad load{lanes::lane(loads.force_i, k), lanes::lane(loads.torque_i, k), lanes::lane(loads.torque_j, k)};
+          flags += finish(pairs[k], r[first_lane + k], g[k], true, &load, lanes::lane(c.tangential, k));
+        }
+      } else {
+        for (int k = 0; k < n; ++k) flags += finish(pairs[k], r[first_lane + k], g[k], true);
       }
     }
   }
