@@ -364,7 +364,8 @@ int run_case(const RunOptions& opt) {
   JsonObject prov;
   prov.set("fluidize_version", info.fluidize_version).set("git_commit", info.git_commit)
       .set("kokkos_version", info.kokkos_version).set("execution_space", info.default_execution_space)
-      .set("threads", info.concurrency).set("case_file", opt.case_path).set("case_sha256", case_hash)
+      .set("threads", info.concurrency).set("host_simd_lanes", info.host_simd_lanes)
+      .set("case_file", opt.case_path).set("case_sha256", case_hash)
       .set("restarted_from", opt.restart_path);
   summary.set("provenance", prov);
   {

@@ -1,11 +1,12 @@
-# FLUIDIZE_SIMD: the width of the SIMD lanes in which the host pair kernels solve contacts
-# side by side (core/lanes.hpp). Results do not depend on it: a lane computes the scalar bits.
+# FLUIDIZE_SIMD: the width of the SIMD lanes in which the host kernels treat contacts and
+# particles side by side (core/lanes.hpp). Results do not depend on it: a lane computes the
+# scalar code's bits.
 #   auto (default): AVX2, four lanes, where the compiler takes -mavx2 and the machine that
 #                   configures runs it; otherwise SSE2, two lanes (every x86-64)
 #   avx2:           always (the binaries then need an AVX2 CPU, e.g. when cross-building)
 #   sse2:           two lanes, for binaries that must run on any x86-64
 # Device builds (CUDA) compile no lanes.
-set(FLUIDIZE_SIMD auto CACHE STRING "Host SIMD lanes of the pair kernels: auto, avx2 or sse2")
+set(FLUIDIZE_SIMD auto CACHE STRING "Host SIMD lanes of the DEM kernels: auto, avx2 or sse2")
 set_property(CACHE FLUIDIZE_SIMD PROPERTY STRINGS auto avx2 sse2)
 if(NOT FLUIDIZE_SIMD MATCHES "^(auto|avx2|sse2)$")
   message(FATAL_ERROR "FLUIDIZE_SIMD must be auto, avx2 or sse2, not '${FLUIDIZE_SIMD}'")

@@ -2,7 +2,9 @@
 
 #include <Kokkos_Core.hpp>
 #include <sstream>
+#include <string>
 
+#include "core/lanes.hpp"
 #include "fluidize_version.hpp"
 
 namespace fluidize {
@@ -25,6 +27,12 @@ RuntimeInfo query_runtime_info() {
 #endif
   info.default_execution_space = Kokkos::DefaultExecutionSpace::name();
   info.concurrency = Kokkos::DefaultExecutionSpace().concurrency();
+#if FLUIDIZE_HOST_LANES
+  info.host_simd_lanes = lanes::width;
+  info.host_simd = std::string(lanes::width == 4 ? "AVX2" : "SSE2") + ", " + std::to_string(lanes::width) + " lanes";
+#else
+  info.host_simd = "none (scalar host kernels)";
+#endif
   std::ostringstream details;
 #if defined(KOKKOS_ENABLE_CUDA)
   Kokkos::Cuda().print_configuration(details, false);
@@ -41,6 +49,7 @@ std::string format_runtime_info(const RuntimeInfo& info) {
   for (const auto& b : info.enabled_backends) os << ' ' << b;
   os << "\nDefault execution space: " << info.default_execution_space << "\n";
   os << "Threads: " << info.concurrency << "\n";
+  os << "Host SIMD: " << info.host_simd << "\n";
   os << "Devices: " << (info.device_details.empty() ? std::string("none (host backends only)\n") : info.device_details);
   return os.str();
 }

@@ -12,6 +12,8 @@ struct RuntimeInfo {
   std::vector<std::string> enabled_backends;
   std::string default_execution_space;
   int concurrency = 0;  // threads on a host backend, resident threads on a device
+  int host_simd_lanes = 1;  // doubles per register in the host kernels' lanes (core/lanes.hpp)
+  std::string host_simd;    // e.g. "AVX2, 4 lanes"
   std::string device_details;
 };
 
