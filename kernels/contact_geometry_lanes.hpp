@@ -218,21 +218,21 @@ inline int detect_contacts(int count, const lanes::Vec3& r, const lanes::Symmetr
       deep_lanes |= 1 << k;
       continue;
     }
-    ContactGeometry c;
+    // Field by field: building a ContactGeometry and copying it was a tenth of a spheroid step.
+    ContactGeometry& c = out[k];
+    const bool solved_j = touching_i[k] != 0, touched = touching[k] != 0;
     c.s_i = s_i[k];
+    c.s_j = solved_j ? p.s[k] : 0.0;
     c.iterations = st.iteration_count(k);  // lanes that stopped at s_i counted no further
     c.hit_iteration_cap = st.capped[k] != 0;
-    if (touching_i[k]) c.s_j = p.s[k];
-    if (touching[k]) {
-      c.overlap = f.overlap[k];
-      c.touching = c.overlap > 0;
-      c.normal = lanes::lane(f.normal, k);
-      c.point = lanes::lane(f.point, k);
-      c.deepest_i = lanes::lane(Pi, k);
-      c.deepest_j = lanes::lane(p.x, k);
-      c.radius = f.radius[k];
-    }
-    out[k] = c;
+    c.deep_overlap = false;
+    c.overlap = touched ? f.overlap[k] : 0.0;
+    c.touching = touched && c.overlap > 0;
+    c.normal = touched ? lanes::lane(f.normal, k) : Vec3{};
+    c.point = touched ? lanes::lane(f.point, k) : Vec3{};
+    c.deepest_i = touched ? lanes::lane(Pi, k) : Vec3{};
+    c.deepest_j = touched ? lanes::lane(p.x, k) : Vec3{};
+    c.radius = touched ? f.radius[k] : 0.0;
   }
   return deep_lanes;
 }
