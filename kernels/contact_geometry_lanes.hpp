@@ -28,8 +28,9 @@ struct CurvePoint {
 };
 
 inline CurvePoint select(Mask m, const CurvePoint& a, const CurvePoint& b) {
-  return {select(m, a.s, b.s),       lanes::select(m, a.x, b.x), select(m, a.g_i, b.g_i), select(m, a.g_j, b.g_j),
-          select(m, a.dg_i, b.dg_i), select(m, a.dg_j, b.dg_j),  lanes::select(m, a.dx, b.dx)};
+  return {select(m, a.s, b.s),         lanes::select(m, a.x, b.x), select(m, a.g_i, b.g_i),
+          select(m, a.g_j, b.g_j),     select(m, a.dg_i, b.dg_i),  select(m, a.dg_j, b.dg_j),
+          lanes::select(m, a.dx, b.dx)};
 }
 
 // contact_detail::SymmetricInverse and evaluate_curve, operation for operation.
@@ -135,10 +136,12 @@ struct FilledGeometry {
   Real overlap{}, radius{};
 };
 
-inline Real effective_radius_along(const lanes::Symmetric& Ai, Real inverse_gradient_i, const lanes::Symmetric& Aj,
-                                   Real inverse_gradient_j, const lanes::Vec3& d) {
+inline Real effective_radius_along(const lanes::Symmetric& Ai, Real inverse_gradient_i,
+                                   const lanes::Symmetric& Aj, Real inverse_gradient_j,
+                                   const lanes::Vec3& d) {
   const Real ax = lanes::abs(d.x), ay = lanes::abs(d.y), az = lanes::abs(d.z);
-  const Mask least_x = (ax <= ay) & (ax <= az), least_y = ~least_x & (ay <= az), least_z = ~least_x & ~least_y;
+  const Mask least_x = (ax <= ay) & (ax <= az), least_y = ~least_x & (ay <= az),
+             least_z = ~least_x & ~least_y;
   const Real one = lanes::broadcast(1), zero = lanes::broadcast(0);
   const lanes::Vec3 least{select(least_x, one, zero), select(least_y, one, zero), select(least_z, one, zero)};
   const lanes::Vec3 e1 = cross(d, least);
@@ -176,8 +179,9 @@ inline FilledGeometry fill_from_deepest_points(const lanes::Vec3& r, const lanes
 // bitwise, given the shape matrices A of both ellipsoids in lanes (lanes from count on repeat
 // lane 0). Returns a bit per lane whose pair has a centre inside the other ellipsoid: GP has no
 // root there, and those (rare) outputs are left to the scalar deep-overlap path of the caller.
-inline int detect_contacts(int count, const lanes::Vec3& r, const lanes::Symmetric& Ai, const lanes::Symmetric& Aj,
-                           lanes::Real warm_i, lanes::Real warm_j, ContactGeometry* out) {
+inline int detect_contacts(int count, const lanes::Vec3& r, const lanes::Symmetric& Ai,
+                           const lanes::Symmetric& Aj, lanes::Real warm_i, lanes::Real warm_j,
+                           ContactGeometry* out) {
   using namespace contact_lanes;
   const lanes::Vec3 Aj_r = Aj * r;
   const Real ri_form = dot(r, Ai * r);

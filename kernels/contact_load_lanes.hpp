@@ -24,8 +24,10 @@ inline void copy_lane(lanes::Vec3& a, int to, int from) {
 }
 // Lane `to` of c becomes a copy of lane `from`: unused lanes then compute a real contact.
 inline void copy_lane(ContactInput& c, int to, int from) {
-  c.overlap[to] = c.overlap[from], c.radius[to] = c.radius[from], c.effective_mass[to] = c.effective_mass[from];
-  for (lanes::Vec3* a : {&c.normal, &c.point, &c.r, &c.v_i, &c.v_j, &c.w_i, &c.w_j, &c.tangential}) copy_lane(*a, to, from);
+  c.overlap[to] = c.overlap[from], c.radius[to] = c.radius[from],
+  c.effective_mass[to] = c.effective_mass[from];
+  for (lanes::Vec3* a : {&c.normal, &c.point, &c.r, &c.v_i, &c.v_j, &c.w_i, &c.w_j, &c.tangential})
+    copy_lane(*a, to, from);
 }
 
 struct LoadLanes {
@@ -48,7 +50,8 @@ inline lanes::Vec3 rolling_direction(const HertzMindlin& law, const lanes::Vec3&
 
 }  // namespace contact_lanes
 
-inline contact_lanes::LoadLanes contact_loads(const HertzMindlin& law, contact_lanes::ContactInput& c, double dt) {
+inline contact_lanes::LoadLanes contact_loads(const HertzMindlin& law, contact_lanes::ContactInput& c,
+                                              double dt) {
   using lanes::Mask;
   using lanes::Real;
   using lanes::select;
@@ -62,14 +65,15 @@ inline contact_lanes::LoadLanes contact_loads(const HertzMindlin& law, contact_l
   const Real sqrt_r_delta = lanes::sqrt(c.radius * c.overlap);
   const Real elastic = (4.0 / 3.0) * law.effective_modulus * sqrt_r_delta * c.overlap;
   const Real v_n = dot(v_rel, n);
-  const Real gamma_n = law.normal_damping * lanes::sqrt(8 * c.effective_mass * law.effective_modulus * sqrt_r_delta);
+  const Real gamma_n =
+      law.normal_damping * lanes::sqrt(8 * c.effective_mass * law.effective_modulus * sqrt_r_delta);
   const Real f_n = lanes::max_with(lanes::broadcast(0), elastic - gamma_n * v_n);
 
   const V v_t = v_rel - v_n * n;
   const V delta_t = contact_lanes::in_tangent_plane(c.tangential, n) + dt * v_t;
   const Real delta_t_max = law.slip_ratio * c.overlap;
   const Real d = lanes::sqrt(dot(delta_t, delta_t));
-  const Mask sticking = d < delta_t_max, stretched = d > 0;
+  const Mask sticking = d<delta_t_max, stretched = d> 0;
   // Sticking (a sliding lane's values here are discarded, NaN included).
   const Real stick = 1 - d / delta_t_max;
   const Real sqrt_stick = lanes::sqrt(stick);

@@ -30,16 +30,18 @@ struct EllipsoidPairForces {
   bool exact_normal = false;  // contact.normal: minimum_translation
   int num_pairs = 0;
   View<int*> first, second;
-  View<double* [3]> x, v, omega;
+  View<double*[3]> x, v, omega;
   View<int*> shape;
   View<Shape*> table;
-  View<double* [6]> shape_A, shape_Q;
+  View<double*[6]> shape_A, shape_Q;
   PairRecord<MemorySpace> record;
   View<double* [3]> vdw_normal;
   View<int*> cohesive;
 
   KOKKOS_INLINE_FUNCTION bool cohesion() const { return vdw.hamaker > 0 && vdw.h_max > 0; }
-  KOKKOS_INLINE_FUNCTION double range() const { return cohesion() ? vdw.h_max : 0.0; }  // how far apart a pair still interacts
+  KOKKOS_INLINE_FUNCTION double range() const {
+    return cohesion() ? vdw.h_max : 0.0;
+  }  // how far apart a pair still interacts
   KOKKOS_INLINE_FUNCTION EllipsoidFrame frame(int i) const {
     return {load_symmetric(shape_A, i), load_symmetric(shape_Q, i)};
   }
@@ -96,7 +98,8 @@ struct EllipsoidPairForces {
   // contact.normal: minimum_translation replaces a solved contact's GP normal and overlap.
   KOKKOS_INLINE_FUNCTION void refine(int p, Vec3 r, ContactGeometry& g) const {
     if (exact_normal && g.touching)
-      refine_to_minimum_translation(g, r, load_symmetric(shape_Q, first(p)), load_symmetric(shape_Q, second(p)));
+      refine_to_minimum_translation(g, r, load_symmetric(shape_Q, first(p)),
+                                    load_symmetric(shape_Q, second(p)));
   }
 
   // Contact law and cohesion from the pair's geometry g; returns the narrow-phase flags of a
@@ -111,7 +114,8 @@ struct EllipsoidPairForces {
     cohesive(p) = 0;
     record.overlap_ratio(p) = 0;
     Vec3 f_i{}, t_i{}, t_j{};
-    const long long flags = solved ? (g.hit_iteration_cap ? 1LL : 0LL) + (g.deep_overlap ? (1LL << 32) : 0LL) : 0LL;
+    const long long flags =
+        solved ? (g.hit_iteration_cap ? 1LL : 0LL) + (g.deep_overlap ? (1LL << 32) : 0LL) : 0LL;
     const bool both_spheres = is_sphere(si) && is_sphere(sj);
     const bool in_range = !both_spheres || norm(r) - si.semi_axes.x - sj.semi_axes.x < range() || g.touching;
     if (g.touching) {
@@ -164,13 +168,16 @@ struct EllipsoidPairForces {
   }
 
 #if FLUIDIZE_HOST_LANES
-  // Pairs [chunk * chunk_size, ...) on the host: screened one by one, the GP solves of those
-  // that need one in groups of lanes::width, then the contact law one by one.
+  // Pairs [chunk * chunk_size, ...) on the host: screened one by one, then the GP solves of those
+  // that need one in groups of lanes::width, with the contact law of each group's touching pairs
+  // in lanes too, and the bookkeeping (and cohesion) pair by pair.
   static constexpr int chunk_size = 64;
   struct Chunked {};
-  void set_contact_lane(contact_lanes::ContactInput& c, int k, int p, Vec3 r, const ContactGeometry& g) const {
+  void set_contact_lane(contact_lanes::ContactInput& c, int k, int p, Vec3 r,
+                        const ContactGeometry& g) const {
     const int i = first(p), j = second(p);
-    c.overlap[k] = g.overlap, c.radius[k] = g.radius, c.effective_mass[k] = effective_mass(table(shape(i)), table(shape(j)));
+    c.overlap[k] = g.overlap, c.radius[k] = g.radius;
+    c.effective_mass[k] = effective_mass(table(shape(i)), table(shape(j)));
     lanes::set_lane(c.normal, k, g.normal);
     lanes::set_lane(c.point, k, g.point);
     lanes::set_lane(c.r, k, r);
@@ -209,9 +216,9 @@ struct EllipsoidPairForces {
         is[k] = first(pairs[k]), js[k] = second(pairs[k]);
         warm_i[k] = record.warm(pairs[k], 0), warm_j[k] = record.warm(pairs[k], 1);
       }
-      const int deep_lanes = detect_contacts(n, load_lanes(r + first_lane, n), load_symmetric_lanes(shape_A, is, n),
-                                             load_symmetric_lanes(shape_A, js, n), load_lanes(warm_i, n),
-                                             load_lanes(warm_j, n), g);
+      const int deep_lanes = detect_contacts(
+          n, load_lanes(r + first_lane, n), load_symmetric_lanes(shape_A, is, n),
+          load_symmetric_lanes(shape_A, js, n), load_lanes(warm_i, n), load_lanes(warm_j, n), g);
       // The contact law of the touching lanes side by side too; other lanes repeat one of them.
       contact_lanes::ContactInput c;
       int touching = -1;
@@ -227,7 +234,8 @@ struct EllipsoidPairForces {
           if (k >= n || !g[k].touching) contact_lanes::copy_lane(c, k, touching);
         const contact_lanes::LoadLanes loads = contact_loads(law, c, dt);
         for (int k = 0; k < n; ++k) {
-          const PairLoad load{lanes::lane(loads.force_i, k), lanes::lane(loads.torque_i, k), lanes::lane(loads.torque_j, k)};
+          const PairLoad load{lanes::lane(loads.force_i, k), lanes::lane(loads.torque_i, k),
+                              lanes::lane(loads.torque_j, k)};
           flags += finish(pairs[k], r[first_lane + k], g[k], true, &load, lanes::lane(c.tangential, k));
         }
       } else {

@@ -26,7 +26,7 @@ struct KickAndDrift {
   double dt = 0, half_dt = 0;
   Box box;
   OrientationFrames<MemorySpace> frames;
-  View<double* [3]> x, v, L, f, torque;
+  View<double*[3]> x, v, L, f, torque;
   View<double* [4]> q;
   View<int*> shape;
   View<Shape*> table;
@@ -62,8 +62,10 @@ struct KickAndDrift {
   void operator()(Grouped, const int group) const {
     const int begin = group * lanes::width;
     int spheres = 0;
-    for (int k = 0; k < lanes::width && begin + k < num_particles; ++k) spheres += is_sphere(table(shape(begin + k)));
-    if (begin + lanes::width > num_particles || (spheres != 0 && spheres != lanes::width) || !in_lanes(begin, spheres != 0))
+    for (int k = 0; k < lanes::width && begin + k < num_particles; ++k)
+      spheres += is_sphere(table(shape(begin + k)));
+    if (begin + lanes::width > num_particles || (spheres != 0 && spheres != lanes::width) ||
+        !in_lanes(begin, spheres != 0))
       for (int i = begin; i < begin + lanes::width && i < num_particles; ++i) (*this)(i);
   }
 
@@ -76,7 +78,8 @@ struct KickAndDrift {
     for (int k = 0; k < lanes::width; ++k) {
       const int i = begin + k;
       const Shape& s = table(shape(i));
-      lanes::set_lane(x0, k, load3(x, i)), lanes::set_lane(v0, k, load3(v, i)), lanes::set_lane(f0, k, load3(f, i));
+      lanes::set_lane(x0, k, load3(x, i)), lanes::set_lane(v0, k, load3(v, i)),
+          lanes::set_lane(f0, k, load3(f, i));
       lanes::set_lane(L0, k, load3(L, i)), lanes::set_lane(t0, k, load3(torque, i));
       lanes::set_lane(inertia, k, s.inertia), lanes::set_lane(semi_axes, k, s.semi_axes);
       q0.w[k] = q(i, 0), q0.x[k] = q(i, 1), q0.y[k] = q(i, 2), q0.z[k] = q(i, 3);

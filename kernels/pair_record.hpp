@@ -24,20 +24,21 @@ struct PairLoad {
 // velocity of the two material points there, and the moments of the contact force about both
 // centres. `tangential` is the pair's spring, read and updated.
 KOKKOS_FORCEINLINE_FUNCTION PairLoad contact_load(const HertzMindlin& law, double overlap, double radius,
-                                                  Vec3 normal, Vec3 point, Vec3 r, double m_eff, Vec3 vi, Vec3 vj,
-                                                  Vec3 wi, Vec3 wj, Vec3& tangential, double dt) {
+                                                  Vec3 normal, Vec3 point, Vec3 r, double m_eff, Vec3 vi,
+                                                  Vec3 vj, Vec3 wi, Vec3 wj, Vec3& tangential, double dt) {
   const Vec3 arm_i = point;
   const Vec3 arm_j = point - r;
   const Vec3 v_rel = vj + cross(wj, arm_j) - vi - cross(wi, arm_i);
   const ContactResponse c = law.evaluate(overlap, radius, m_eff, normal, v_rel, wi - wj, tangential, dt);
   tangential = c.tangential_displacement;
-  return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i, cross(arm_j, -c.force_i) - c.rolling_torque_i};
+  return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i,
+          cross(arm_j, -c.force_i) - c.rolling_torque_i};
 }
 
 // The per-pair outputs of the pair kernels, indexed by pair.
 template <class MemorySpace>
 struct PairRecord {
-  Kokkos::View<double* [3], MemorySpace> force, torque_i, torque_j, tangential;
+  Kokkos::View<double*[3], MemorySpace> force, torque_i, torque_j, tangential;
   Kokkos::View<double* [2], MemorySpace> warm;
   Kokkos::View<double*, MemorySpace> overlap_ratio;
   Kokkos::View<int*, MemorySpace> touching;

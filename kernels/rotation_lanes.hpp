@@ -66,11 +66,13 @@ inline Rotation rotation_matrix(const Quat& q) {
   return r;
 }
 inline Vec3 operator*(const Rotation& a, const Vec3& v) {
-  return {a.m[0][0] * v.x + a.m[0][1] * v.y + a.m[0][2] * v.z, a.m[1][0] * v.x + a.m[1][1] * v.y + a.m[1][2] * v.z,
+  return {a.m[0][0] * v.x + a.m[0][1] * v.y + a.m[0][2] * v.z,
+          a.m[1][0] * v.x + a.m[1][1] * v.y + a.m[1][2] * v.z,
           a.m[2][0] * v.x + a.m[2][1] * v.y + a.m[2][2] * v.z};
 }
 inline Vec3 transpose_times(const Rotation& a, const Vec3& v) {
-  return {a.m[0][0] * v.x + a.m[1][0] * v.y + a.m[2][0] * v.z, a.m[0][1] * v.x + a.m[1][1] * v.y + a.m[2][1] * v.z,
+  return {a.m[0][0] * v.x + a.m[1][0] * v.y + a.m[2][0] * v.z,
+          a.m[0][1] * v.x + a.m[1][1] * v.y + a.m[2][1] * v.z,
           a.m[0][2] * v.x + a.m[1][2] * v.y + a.m[2][2] * v.z};
 }
 
@@ -90,7 +92,8 @@ inline void turn_about_body_axis(Quat& q, Vec3& l_body, Real angle, Mask& small)
   lb = -sn * a_old + c * b_old;
 }
 
-inline Quat rotate_free(Quat q, const Vec3& angular_momentum_space, const Vec3& inertia_body, double dt, Mask& small) {
+inline Quat rotate_free(Quat q, const Vec3& angular_momentum_space, const Vec3& inertia_body, double dt,
+                        Mask& small) {
   Vec3 l_body = transpose_times(rotation_matrix(q), angular_momentum_space);
   const double h = 0.5 * dt;
   turn_about_body_axis<0>(q, l_body, h * l_body.x / inertia_body.x, small);
@@ -101,7 +104,8 @@ inline Quat rotate_free(Quat q, const Vec3& angular_momentum_space, const Vec3& 
   return normalized(q);
 }
 
-inline Vec3 angular_velocity_space(const Quat& q, const Vec3& angular_momentum_space, const Vec3& inertia_body) {
+inline Vec3 angular_velocity_space(const Quat& q, const Vec3& angular_momentum_space,
+                                   const Vec3& inertia_body) {
   const Rotation r = rotation_matrix(q);
   const Vec3 l_body = transpose_times(r, angular_momentum_space);
   return r * Vec3{l_body.x / inertia_body.x, l_body.y / inertia_body.y, l_body.z / inertia_body.z};

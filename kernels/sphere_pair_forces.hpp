@@ -23,7 +23,7 @@ struct SpherePairForces {
   HertzMindlin law;
   int num_pairs = 0;
   View<int*> first, second;
-  View<double* [3]> x, v, omega;
+  View<double*[3]> x, v, omega;
   View<int*> shape;
   View<Shape*> table;
   PairRecord<MemorySpace> record;
@@ -73,8 +73,9 @@ struct SpherePairForces {
     const int i = first(p), j = second(p);
     const SpherePair& pair = constants(p);
     Vec3 spring = load3(record.tangential, p);
-    const PairLoad load = contact_load(law, t.overlap, pair.radius, t.normal, t.point, t.r, pair.mass, load3(v, i),
-                                       load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
+    const PairLoad load =
+        contact_load(law, t.overlap, pair.radius, t.normal, t.point, t.r, pair.mass, load3(v, i), load3(v, j),
+                     load3(omega, i), load3(omega, j), spring, dt);
     store3(record.tangential, p, spring);
     mark_touching(p, t.overlap);
     store3(record.force, p, load.force_i);
@@ -113,7 +114,8 @@ struct SpherePairForces {
     }
     // The last group's unused lanes repeat a contact of this chunk; their results are dropped.
     if (count % lanes::width)
-      for (int k = count % lanes::width; k < lanes::width; ++k) contact_lanes::copy_lane(in[count / lanes::width], k, 0);
+      for (int k = count % lanes::width; k < lanes::width; ++k)
+        contact_lanes::copy_lane(in[count / lanes::width], k, 0);
     for (int g = 0; g * lanes::width < count; ++g) {
       const contact_lanes::LoadLanes load = contact_loads(law, in[g], dt);
       for (int k = 0; k < lanes::width && g * lanes::width + k < count; ++k) {
