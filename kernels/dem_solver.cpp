@@ -188,10 +188,12 @@ void DemSolver<ExecSpace>::kick_and_drift() {
   kernel.num_particles = particles_.size();
 #if FLUIDIZE_HOST_LANES
   if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible) {
-    using Grouped = typename KickAndDrift<memory_space>::Grouped;
-    Kokkos::parallel_for("dem::kick_and_drift_lanes", Kokkos::RangePolicy<ExecSpace, Grouped>(0, kernel.num_groups()),
-                         kernel);
-    return;
+    if (params_.host_simd) {
+      using Grouped = typename KickAndDrift<memory_space>::Grouped;
+      Kokkos::parallel_for("dem::kick_and_drift_lanes",
+                           Kokkos::RangePolicy<ExecSpace, Grouped>(0, kernel.num_groups()), kernel);
+      return;
+    }
   }
 #endif
   Kokkos::parallel_for("dem::kick_and_drift", Kokkos::RangePolicy<ExecSpace>(0, kernel.num_particles), kernel);
@@ -318,11 +320,12 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
   kernel.num_shapes = shapes_.size();
 #if FLUIDIZE_HOST_LANES
   if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible) {
-    using Chunked = typename SpherePairForces<memory_space>::Chunked;
-    Kokkos::parallel_for("dem::sphere_pair_forces_lanes",
-                         Kokkos::RangePolicy<ExecSpace, Chunked, Kokkos::Schedule<Kokkos::Dynamic>>(0, kernel.num_chunks()),
-                         kernel);
-    return;
+    if (params_.host_simd) {
+      using Chunked = typename SpherePairForces<memory_space>::Chunked;
+      using Policy = Kokkos::RangePolicy<ExecSpace, Chunked, Kokkos::Schedule<Kokkos::Dynamic>>;
+      Kokkos::parallel_for("dem::sphere_pair_forces_lanes", Policy(0, kernel.num_chunks()), kernel);
+      return;
+    }
   }
 #endif
   Kokkos::parallel_for("dem::sphere_pair_forces",
@@ -353,18 +356,21 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   // The reduction counts narrow-phase iteration-cap hits (low 32 bits) and deep overlaps
   // (high bits) in the same pass.
   long long packed_flags = 0;
+  bool in_lanes = false;
 #if FLUIDIZE_HOST_LANES
   if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible) {
-    using Chunked = typename EllipsoidPairForces<memory_space>::Chunked;
-    Kokkos::parallel_reduce("dem::pair_forces_lanes",
-                            Kokkos::RangePolicy<ExecSpace, Chunked, Kokkos::Schedule<Kokkos::Dynamic>>(0, kernel.num_chunks()),
-                            kernel, packed_flags);
-  } else
+    if (params_.host_simd) {
+      using Chunked = typename EllipsoidPairForces<memory_space>::Chunked;
+      using Policy = Kokkos::RangePolicy<ExecSpace, Chunked, Kokkos::Schedule<Kokkos::Dynamic>>;
+      Kokkos::parallel_reduce("dem::pair_forces_lanes", Policy(0, kernel.num_chunks()), kernel, packed_flags);
+      in_lanes = true;
+    }
+  }
 #endif
-  {
-    Kokkos::parallel_reduce("dem::pair_forces",
-                            Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>(0, kernel.num_pairs), kernel,
-                            packed_flags);
+  if (!in_lanes) {
+    using OnePair = typename EllipsoidPairForces<memory_space>::OnePair;
+    using Policy = Kokkos::RangePolicy<ExecSpace, OnePair, Kokkos::Schedule<Kokkos::Dynamic>>;
+    Kokkos::parallel_reduce("dem::pair_forces", Policy(0, kernel.num_pairs), kernel, packed_flags);
   }
   iteration_cap_hits_ += packed_flags & 0xffffffffLL;
   deep_overlaps_ += packed_flags >> 32;

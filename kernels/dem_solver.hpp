@@ -37,6 +37,9 @@ struct DemParameters {
   bool spatial_sort = true;
   VanDerWaals vdw;  // particle-particle cohesion; hamaker = 0 (default) switches it off
   bool wall_cohesion = true;  // with vdw on, the flat walls attract too (sphere-plane law, no history)
+  // Host backends: treat contacts and particles several at a time in SIMD lanes (core/lanes.hpp),
+  // with the scalar code's bits; false runs the scalar code (the tests compare the two).
+  bool host_simd = true;
 };
 
 // What a guard or a measurement needs after a step, reduced on the device.

@@ -157,8 +157,10 @@ struct EllipsoidPairForces {
     return flags;
   }
 
-  // One pair (device, and host builds without lanes).
-  KOKKOS_INLINE_FUNCTION void operator()(const int p, long long& flags) const {
+  // One pair (device, and host builds without lanes). Tagged, as the chunked form is: Kokkos 3.4
+  // cannot deduce a reduction's type from an overloaded untagged operator().
+  struct OnePair {};
+  KOKKOS_INLINE_FUNCTION void operator()(OnePair, const int p, long long& flags) const {
     Vec3 r;
     const Screen s = screen(p, r);
     if (s == apart) return;

@@ -2,8 +2,11 @@
 // friction, sliding on an incline, free rotation. Each directional case runs along x, y, z.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <vector>
 
 #include "core/time_step.hpp"
 #include "kernels/contact_geometry.hpp"
@@ -496,5 +499,65 @@ TEST(DemPhysics, ContactHistorySurvivesARelabellingThatMirrorsThePair) {
     EXPECT_LT(norm(a.velocity[i] - b.velocity[i]), 1e-10 * 0.02) << "particle " << i;
     EXPECT_LT(norm(a.angular_momentum[i] - b.angular_momentum[i]), 1e-8 * norm(a.angular_momentum[i]) + 1e-30)
         << "particle " << i;
+  }
+}
+
+// The host SIMD lanes (core/lanes.hpp) treat contacts and particles several at a time with the
+// scalar code's bits: a bed of spheres, prolate and oblate spheroids thrown together under
+// gravity runs the very same trajectory with and without them, with and without cohesion. On
+// builds without lanes both runs take the scalar path and the test checks determinism only.
+TEST(DemPhysics, HostSimdLanesRunTheScalarTrajectoryBitwise) {
+  const double d = 1e-4;
+  const std::vector<Shape> shapes = {make_spheroid(d, 1.0, density), make_spheroid(d, 2.5, density),
+                                     make_spheroid(0.8 * d, 0.5, density), make_spheroid(0.7 * d, 1.0, density)};
+  for (const double hamaker : {0.0, 2.1e-21}) {
+    DemParameters p;
+    p.box = fluidize::testing::open_box({0, 0, 0}, {16 * d, 8 * d, 40 * d}, true);
+    p.material = elastic_material(0.3);
+    p.material.rolling_friction = 0.01 * d;
+    p.dt = 0.2 * time_step_bounds(shapes, p.material, 1.0).critical_time;
+    p.skin = 0.1 * d;
+    p.vdw.hamaker = hamaker;
+    p.vdw.h_max = hamaker > 0 ? 0.02 * d : 0;
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    std::vector<PlacedParticle> placed;
+    // A jittered lattice 1.9 d apart (every bounding sphere clear of the others), thrown about
+    // and falling onto the floor with random spins.
+    for (int ix = 0; ix < 8; ++ix)
+      for (int iy = 0; iy < 4; ++iy)
+        for (int iz = 0; iz < 10; ++iz) {
+          const Vec3 c{(1.0 + 1.9 * ix) * d, (1.0 + 1.9 * iy) * d, (1.0 + 1.9 * iz) * d};
+          const Quat q = normalized(Quat{unit(rng), unit(rng), unit(rng), unit(rng)});
+          const int shape = static_cast<int>(rng() % shapes.size());
+          const Vec3 v{0.5 * unit(rng), 0.5 * unit(rng), -0.1 + 0.5 * unit(rng)};
+          const Vec3 L = 1e3 * shapes[shape].inertia.x * Vec3{unit(rng), unit(rng), unit(rng)};
+          placed.push_back({shape, c + Vec3{0.01 * d * unit(rng), 0, 0}, q, v, L});
+        }
+    DemParameters scalar_p = p;
+    scalar_p.host_simd = false;
+    Solver lanes(p, shapes, fluidize::testing::make_particles(placed));
+    Solver scalar(scalar_p, shapes, fluidize::testing::make_particles(placed));
+    lanes.initialize();
+    scalar.initialize();
+    long long contact_steps = 0;  // contacts summed over the steps
+    for (int step = 0; step < 10000; ++step) {
+      lanes.step();
+      scalar.step();
+      if (step % 10 == 0) contact_steps += 10 * lanes.diagnostics().contacts;
+    }
+    std::printf("[ lanes ] hamaker %g: about %lld pair contacts over the steps\n", hamaker, contact_steps);
+    EXPECT_GT(contact_steps, 20000) << "the particles should collide";
+    const auto a = fluidize::testing::read_back(lanes.particles());
+    const auto b = fluidize::testing::read_back(scalar.particles());
+    int different = 0;
+    for (size_t i = 0; i < placed.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        different += a.position[i][k] != b.position[i][k] || a.velocity[i][k] != b.velocity[i][k] ||
+                     a.angular_momentum[i][k] != b.angular_momentum[i][k] || a.force[i][k] != b.force[i][k];
+        different += k == 0 && (a.orientation[i].w != b.orientation[i].w || a.orientation[i].x != b.orientation[i].x ||
+                                a.orientation[i].y != b.orientation[i].y || a.orientation[i].z != b.orientation[i].z);
+      }
+    EXPECT_EQ(different, 0) << "hamaker " << hamaker << ": " << different << " components differ";
   }
 }
