@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "core/time_step.hpp"
@@ -508,9 +509,13 @@ TEST(DemPhysics, ContactHistorySurvivesARelabellingThatMirrorsThePair) {
 // builds without lanes both runs take the scalar path and the test checks determinism only.
 TEST(DemPhysics, HostSimdLanesRunTheScalarTrajectoryBitwise) {
   const double d = 1e-4;
-  const std::vector<Shape> shapes = {make_spheroid(d, 1.0, density), make_spheroid(d, 2.5, density),
-                                     make_spheroid(0.8 * d, 0.5, density), make_spheroid(0.7 * d, 1.0, density)};
-  for (const double hamaker : {0.0, 2.1e-21}) {
+  const std::vector<Shape> mixed = {make_spheroid(d, 1.0, density), make_spheroid(d, 2.5, density),
+                                    make_spheroid(0.8 * d, 0.5, density), make_spheroid(0.7 * d, 1.0, density)};
+  const std::vector<Shape> spheres = {make_spheroid(d, 1.0, density), make_spheroid(0.7 * d, 1.0, density)};
+  // Mixed shapes without and with cohesion (the spheroid pair kernel), spheres alone (the
+  // closed-form sphere kernel).
+  const std::vector<std::pair<std::vector<Shape>, double>> cases = {{mixed, 0.0}, {mixed, 2.1e-21}, {spheres, 0.0}};
+  for (const auto& [shapes, hamaker] : cases) {
     DemParameters p;
     p.box = fluidize::testing::open_box({0, 0, 0}, {16 * d, 8 * d, 40 * d}, true);
     p.material = elastic_material(0.3);
@@ -546,7 +551,8 @@ TEST(DemPhysics, HostSimdLanesRunTheScalarTrajectoryBitwise) {
       scalar.step();
       if (step % 10 == 0) contact_steps += 10 * lanes.diagnostics().contacts;
     }
-    std::printf("[ lanes ] hamaker %g: about %lld pair contacts over the steps\n", hamaker, contact_steps);
+    std::printf("[ lanes ] %zu shapes, hamaker %g: about %lld pair contacts over the steps\n", shapes.size(), hamaker,
+                contact_steps);
     EXPECT_GT(contact_steps, 20000) << "the particles should collide";
     const auto a = fluidize::testing::read_back(lanes.particles());
     const auto b = fluidize::testing::read_back(scalar.particles());
@@ -558,6 +564,7 @@ TEST(DemPhysics, HostSimdLanesRunTheScalarTrajectoryBitwise) {
         different += k == 0 && (a.orientation[i].w != b.orientation[i].w || a.orientation[i].x != b.orientation[i].x ||
                                 a.orientation[i].y != b.orientation[i].y || a.orientation[i].z != b.orientation[i].z);
       }
-    EXPECT_EQ(different, 0) << "hamaker " << hamaker << ": " << different << " components differ";
+    EXPECT_EQ(different, 0) << shapes.size() << " shapes, hamaker " << hamaker << ": " << different
+                            << " components differ";
   }
 }
