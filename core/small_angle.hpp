@@ -11,16 +11,23 @@ struct SinCos {
   double sin = 0, cos = 1;
 };
 
-KOKKOS_INLINE_FUNCTION SinCos small_angle_sincos(double x) {
-  if (!(kx::fabs(x) < 0.1)) return {kx::sin(x), kx::cos(x)};
-  const double x2 = x * x;
-  // Horner in x^2 with the coefficients folded at compile time (a division per term would cost
-  // more than libm).
+// The Taylor polynomials for |x| < 0.1, for a double or a SIMD lane type (kernels/rotation_lanes.hpp
+// uses them with the same bits). Horner in x^2 with the coefficients folded at compile time (a
+// division per term would cost more than libm).
+template <class T>
+KOKKOS_INLINE_FUNCTION void small_angle_polynomials(T x, T& sin_x, T& cos_x) {
+  const T x2 = x * x;
   constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880, s11 = -1.0 / 39916800;
   constexpr double c2 = -1.0 / 2, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800;
-  const double s = x + x * x2 * (s3 + x2 * (s5 + x2 * (s7 + x2 * (s9 + x2 * s11))));
-  const double c = 1 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * (c8 + x2 * c10))));
-  return {s, c};
+  sin_x = x + x * x2 * (s3 + x2 * (s5 + x2 * (s7 + x2 * (s9 + x2 * s11))));
+  cos_x = 1 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * (c8 + x2 * c10))));
+}
+
+KOKKOS_INLINE_FUNCTION SinCos small_angle_sincos(double x) {
+  if (!(kx::fabs(x) < 0.1)) return {kx::sin(x), kx::cos(x)};
+  SinCos r;
+  small_angle_polynomials(x, r.sin, r.cos);
+  return r;
 }
 
 }  // namespace fluidize

@@ -302,20 +302,26 @@ void DemSolver<ExecSpace>::compute_pair_forces() {
 }
 
 template <class ExecSpace>
+PairKernelInputs<typename ExecSpace::memory_space> DemSolver<ExecSpace>::pair_kernel_inputs() const {
+  PairKernelInputs<memory_space> in(law_);
+  in.box = params_.box;
+  in.dt = params_.dt;
+  in.num_pairs = list_.num_pairs();
+  in.first = list_.first;
+  in.second = list_.second;
+  in.x = particles_.position;
+  in.v = particles_.velocity;
+  in.omega = angular_velocity_;
+  in.shape = particles_.shape;
+  in.table = shapes_.device;
+  in.record = {pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
+               pair_warm_start_, pair_overlap_ratio_, pair_touching_};
+  return in;
+}
+
+template <class ExecSpace>
 void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
-  SpherePairForces<memory_space> kernel(law_);
-  kernel.box = params_.box;
-  kernel.dt = params_.dt;
-  kernel.num_pairs = list_.num_pairs();
-  kernel.first = list_.first;
-  kernel.second = list_.second;
-  kernel.x = particles_.position;
-  kernel.v = particles_.velocity;
-  kernel.omega = angular_velocity_;
-  kernel.shape = particles_.shape;
-  kernel.table = shapes_.device;
-  kernel.record = {pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
-                   pair_warm_start_, pair_overlap_ratio_, pair_touching_};
+  SpherePairForces<memory_space> kernel(pair_kernel_inputs());
   kernel.sphere_pairs = sphere_pairs_;
   kernel.num_shapes = shapes_.size();
 #if FLUIDIZE_HOST_LANES
@@ -334,23 +340,11 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
 
 template <class ExecSpace>
 void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
-  EllipsoidPairForces<memory_space> kernel(law_);
-  kernel.box = params_.box;
-  kernel.dt = params_.dt;
+  EllipsoidPairForces<memory_space> kernel(pair_kernel_inputs());
   kernel.vdw = params_.vdw;
   kernel.exact_normal = params_.contact_normal == ContactNormal::minimum_translation;
-  kernel.num_pairs = list_.num_pairs();
-  kernel.first = list_.first;
-  kernel.second = list_.second;
-  kernel.x = particles_.position;
-  kernel.v = particles_.velocity;
-  kernel.omega = angular_velocity_;
-  kernel.shape = particles_.shape;
-  kernel.table = shapes_.device;
   kernel.shape_A = shape_A_;
   kernel.shape_Q = shape_Q_;
-  kernel.record = {pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
-                   pair_warm_start_, pair_overlap_ratio_, pair_touching_};
   kernel.vdw_normal = pair_vdw_normal_;
   kernel.cohesive = pair_cohesive_;
   // The reduction counts narrow-phase iteration-cap hits (low 32 bits) and deep overlaps

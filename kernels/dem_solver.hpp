@@ -132,6 +132,7 @@ class DemSolver {
   // Q = A^-1 of every particle at the given orientations.
   View<double* [6]> support_matrices(View<const double* [4]> orientation) const;
   void reorder_particles(View<const int*> old_index);
+  PairKernelInputs<memory_space> pair_kernel_inputs() const;
   void compute_pair_forces();
   void compute_sphere_pair_forces();
   void compute_ellipsoid_pair_forces();

@@ -17,24 +17,18 @@
 namespace fluidize {
 
 template <class MemorySpace>
-struct EllipsoidPairForces {
+struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
+  using Inputs = PairKernelInputs<MemorySpace>;
   template <class T>
   using View = Kokkos::View<T, MemorySpace>;
+  using Inputs::box, Inputs::dt, Inputs::law, Inputs::num_pairs, Inputs::first, Inputs::second, Inputs::x,
+      Inputs::v, Inputs::omega, Inputs::shape, Inputs::table, Inputs::record;
 
-  explicit EllipsoidPairForces(const HertzMindlin& contact_law) : law(contact_law) {}
+  explicit EllipsoidPairForces(const Inputs& inputs) : Inputs(inputs) {}
 
-  Box box;
-  double dt = 0;
-  HertzMindlin law;
   VanDerWaals vdw;
   bool exact_normal = false;  // contact.normal: minimum_translation
-  int num_pairs = 0;
-  View<int*> first, second;
-  View<double*[3]> x, v, omega;
-  View<int*> shape;
-  View<Shape*> table;
   View<double*[6]> shape_A, shape_Q;
-  PairRecord<MemorySpace> record;
   View<double* [3]> vdw_normal;
   View<int*> cohesive;
 
@@ -151,9 +145,7 @@ struct EllipsoidPairForces {
       }
     }
     store3(vdw_normal, p, next_normal);
-    store3(record.force, p, f_i);
-    store3(record.torque_i, p, t_i);
-    store3(record.torque_j, p, t_j);
+    record.store_load(p, {f_i, t_i, t_j});
     return flags;
   }
 

@@ -3,6 +3,7 @@
 // law's load on the two particles, and the buffers themselves.
 #include <Kokkos_Core.hpp>
 
+#include "core/domain.hpp"
 #include "core/shape.hpp"
 #include "kernels/hertz_mindlin.hpp"
 
@@ -54,10 +55,34 @@ struct PairRecord {
     warm(p, 0) = warm(p, 1) = -1;
     touching(p) = 0;
     overlap_ratio(p) = 0;
-    store3(force, p, Vec3{});
-    store3(torque_i, p, Vec3{});
-    store3(torque_j, p, Vec3{});
+    store_load(p, PairLoad{});
   }
+
+  KOKKOS_FORCEINLINE_FUNCTION void store_load(int p, const PairLoad& load) const {
+    store3(force, p, load.force_i);
+    store3(torque_i, p, load.torque_i);
+    store3(torque_j, p, load.torque_j);
+  }
+};
+
+// What every pair kernel reads: the step, the contact law, the list, the particles and the
+// per-pair buffers (DemSolver::pair_kernel_inputs fills it).
+template <class MemorySpace>
+struct PairKernelInputs {
+  template <class T>
+  using View = Kokkos::View<T, MemorySpace>;
+
+  explicit PairKernelInputs(const HertzMindlin& contact_law) : law(contact_law) {}
+
+  Box box;
+  double dt = 0;
+  HertzMindlin law;
+  int num_pairs = 0;
+  View<int*> first, second;
+  View<double*[3]> x, v, omega;
+  View<int*> shape;
+  View<Shape*> table;
+  PairRecord<MemorySpace> record;
 };
 
 KOKKOS_INLINE_FUNCTION double effective_mass(const Shape& si, const Shape& sj) {

@@ -15,10 +15,7 @@ struct Quat {
   Real w, x, y, z;
 };
 
-inline Quat operator*(const Quat& a, const Quat& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
-}
+inline Quat operator*(const Quat& a, const Quat& b) { return hamilton_product(a, b); }
 inline Quat normalized(const Quat& q) {
   const Real s = 1.0 / sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   return {q.w * s, q.x * s, q.y * s, q.z * s};
@@ -34,12 +31,9 @@ struct SinCos {
 // small_angle_sincos without its libm branch: lanes at or beyond 0.1 rad (or NaN) clear `small`.
 inline SinCos small_angle_sincos(Real x, Mask& small) {
   small &= abs(x) < 0.1;
-  const Real x2 = x * x;
-  constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880, s11 = -1.0 / 39916800;
-  constexpr double c2 = -1.0 / 2, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800;
-  const Real s = x + x * x2 * (s3 + x2 * (s5 + x2 * (s7 + x2 * (s9 + x2 * s11))));
-  const Real c = 1 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * (c8 + x2 * c10))));
-  return {s, c};
+  SinCos r;
+  small_angle_polynomials(x, r.sin, r.cos);
+  return r;
 }
 
 inline Quat axis_angle(const Vec3& axis, Real angle, Mask& small) {
@@ -52,17 +46,8 @@ struct Rotation {
 };
 
 inline Rotation rotation_matrix(const Quat& q) {
-  const Real w = q.w, x = q.x, y = q.y, z = q.z;
   Rotation r;
-  r.m[0][0] = 1 - 2 * (y * y + z * z);
-  r.m[0][1] = 2 * (x * y - w * z);
-  r.m[0][2] = 2 * (x * z + w * y);
-  r.m[1][0] = 2 * (x * y + w * z);
-  r.m[1][1] = 1 - 2 * (x * x + z * z);
-  r.m[1][2] = 2 * (y * z - w * x);
-  r.m[2][0] = 2 * (x * z - w * y);
-  r.m[2][1] = 2 * (y * z + w * x);
-  r.m[2][2] = 1 - 2 * (x * x + y * y);
+  rotation_entries(q.w, q.x, q.y, q.z, r.m);
   return r;
 }
 inline Vec3 operator*(const Rotation& a, const Vec3& v) {

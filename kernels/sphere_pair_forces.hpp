@@ -12,21 +12,15 @@
 namespace fluidize {
 
 template <class MemorySpace>
-struct SpherePairForces {
+struct SpherePairForces : PairKernelInputs<MemorySpace> {
+  using Inputs = PairKernelInputs<MemorySpace>;
   template <class T>
   using View = Kokkos::View<T, MemorySpace>;
+  using Inputs::box, Inputs::dt, Inputs::law, Inputs::num_pairs, Inputs::first, Inputs::second, Inputs::x,
+      Inputs::v, Inputs::omega, Inputs::shape, Inputs::table, Inputs::record;
 
-  explicit SpherePairForces(const HertzMindlin& contact_law) : law(contact_law) {}
+  explicit SpherePairForces(const Inputs& inputs) : Inputs(inputs) {}
 
-  Box box;
-  double dt = 0;
-  HertzMindlin law;
-  int num_pairs = 0;
-  View<int*> first, second;
-  View<double*[3]> x, v, omega;
-  View<int*> shape;
-  View<Shape*> table;
-  PairRecord<MemorySpace> record;
   View<SpherePair*> sphere_pairs;  // per (shape_i, shape_j)
   int num_shapes = 0;
 
@@ -78,9 +72,7 @@ struct SpherePairForces {
                      load3(omega, i), load3(omega, j), spring, dt);
     store3(record.tangential, p, spring);
     mark_touching(p, t.overlap);
-    store3(record.force, p, load.force_i);
-    store3(record.torque_i, p, load.torque_i);
-    store3(record.torque_j, p, load.torque_j);
+    record.store_load(p, load);
   }
 
 #if FLUIDIZE_HOST_LANES
@@ -122,9 +114,8 @@ struct SpherePairForces {
         const int p = touching[g * lanes::width + k];
         store3(record.tangential, p, lanes::lane(in[g].tangential, k));
         mark_touching(p, in[g].overlap[k]);
-        store3(record.force, p, lanes::lane(load.force_i, k));
-        store3(record.torque_i, p, lanes::lane(load.torque_i, k));
-        store3(record.torque_j, p, lanes::lane(load.torque_j, k));
+        record.store_load(
+            p, {lanes::lane(load.force_i, k), lanes::lane(load.torque_i, k), lanes::lane(load.torque_j, k)});
       }
     }
   }
