@@ -19,8 +19,11 @@
 #if FLUIDIZE_HOST_LANES
 namespace fluidize::lanes {
 
-// Four lanes where the build targets AVX (FLUIDIZE_SIMD), two (SSE2, every x86-64) otherwise.
-#if defined(__AVX__)
+// Eight lanes where the build targets AVX-512, four with AVX2, two (SSE2, every x86-64) otherwise
+// (FLUIDIZE_SIMD).
+#if defined(__AVX512F__)
+#define FLUIDIZE_LANE_BYTES 64
+#elif defined(__AVX__)
 #define FLUIDIZE_LANE_BYTES 32
 #else
 #define FLUIDIZE_LANE_BYTES 16
@@ -38,7 +41,11 @@ inline bool any(Mask m) {
   return bits != 0;
 }
 inline Real sqrt(Real a) {
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+  // The masked form with every lane on: GCC 12's _mm512_sqrt_pd trips -Wuninitialized on its
+  // undefined pass-through operand.
+  return _mm512_mask_sqrt_pd(a, static_cast<__mmask8>(0xff), a);
+#elif defined(__AVX__)
   return _mm256_sqrt_pd(a);
 #else
   return _mm_sqrt_pd(a);

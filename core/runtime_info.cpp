@@ -29,7 +29,7 @@ RuntimeInfo query_runtime_info() {
   info.concurrency = Kokkos::DefaultExecutionSpace().concurrency();
 #if FLUIDIZE_HOST_LANES
   info.host_simd_lanes = lanes::width;
-  info.host_simd = std::string(lanes::width == 4 ? "AVX2" : "SSE2") + ", " + std::to_string(lanes::width) + " lanes";
+  info.host_simd = std::string(lanes::width == 8 ? "AVX-512" : lanes::width == 4 ? "AVX2" : "SSE2") + ", " + std::to_string(lanes::width) + " lanes";
 #else
   info.host_simd = "none (scalar host kernels)";
 #endif
