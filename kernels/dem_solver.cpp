@@ -19,6 +19,11 @@ namespace fluidize {
 
 namespace {
 
+// Particles per chunk of the per-particle loops (kick and drift, gather), which hand chunks out
+// dynamically: on a shared machine the cores do not run at one speed, and a static split left
+// one thread of two waiting a tenth of a sphere step at the barrier (BENCHMARKS.md).
+constexpr int particles_per_chunk = 128;
+
 // The walls of a box as (point on the plane, unit normal into the domain), with a flag per
 // wall saying whether it exists.
 struct WallSet {
@@ -190,10 +195,9 @@ void DemSolver<ExecSpace>::kick_and_drift() {
   if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible) {
     if (params_.host_simd) {
       using Grouped = typename KickAndDrift<memory_space>::Grouped;
-      // Dynamic, as the gather: on a shared machine the cores do not run at one speed, and a
-      // static split left one thread waiting (BENCHMARKS.md).
       using Policy = Kokkos::RangePolicy<ExecSpace, Grouped, Kokkos::Schedule<Kokkos::Dynamic>>;
-      Kokkos::parallel_for("dem::kick_and_drift_lanes", Policy(0, kernel.num_groups()).set_chunk_size(16), kernel);
+      Kokkos::parallel_for("dem::kick_and_drift_lanes",
+                           Policy(0, kernel.num_groups()).set_chunk_size(particles_per_chunk / lanes::width), kernel);
       return;
     }
   }
@@ -409,12 +413,11 @@ void DemSolver<ExecSpace>::gather_forces_and_walls(bool finish_kick) {
   const VanDerWaals vdw = params_.vdw;
   const bool wall_cohesion = params_.wall_cohesion && vdw.hamaker > 0 && vdw.h_max > 0;
   const double wall_range = wall_cohesion ? vdw.h_max : 0.0;
-  // Chunks handed out dynamically: with a static split of the particles one thread of two waited
-  // a tenth of a sphere step at the barrier on these shared cores. Each particle's sum is the same
-  // whichever thread makes it.
+  // Each particle's sum is the same whichever thread makes it, so the chunks may go anywhere.
   Kokkos::parallel_for(
       "dem::walls_and_gather",
-      Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>(0, particles_.size()).set_chunk_size(128),
+      Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>(0, particles_.size())
+          .set_chunk_size(particles_per_chunk),
       KOKKOS_LAMBDA(const int i) {
         const Shape& s = table(shape(i));
         Vec3 fi = s.mass * g + load3(external, i);
