@@ -1,6 +1,8 @@
 #include "kernels/dem_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/backends.hpp"
@@ -208,6 +210,8 @@ void DemSolver<ExecSpace>::kick_and_drift() {
 template <class ExecSpace>
 void DemSolver<ExecSpace>::rebuild_pairs_if_needed(bool force_rebuild) {
   PhaseTimer<ExecSpace> t(timers_.broad_phase);
+  // Either way the list's sweeps are then this step's (zero after a build).
+  sweeps_current_ = true;
   if (!force_rebuild && list_.num_particles() == particles_.size() &&
       !list_.needs_rebuild(particles_.position, particles_.quaternion))
     return;
@@ -345,6 +349,38 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
 }
 
 template <class ExecSpace>
+bool DemSolver<ExecSpace>::can_prove_apart() const {
+  return list_.gap_bound.extent(0) == static_cast<std::size_t>(list_.num_pairs()) &&
+         list_.surface_sweep.extent(0) == static_cast<std::size_t>(particles_.size());
+}
+
+// Apart beyond the van der Waals range; the margin (a millionth of the largest bounding radius)
+// keeps rounding and the GP solve's tolerance on the apart side.
+template <class ExecSpace>
+ApartTest<typename ExecSpace::memory_space> DemSolver<ExecSpace>::apart_test() const {
+  const double range = params_.vdw.hamaker > 0 && params_.vdw.h_max > 0 ? params_.vdw.h_max : 0.0;
+  return {list_.gap_bound, list_.surface_sweep, range + 1e-6 * max_bounding_radius_};
+}
+
+template <class ExecSpace>
+int DemSolver<ExecSpace>::pairs_proven_apart() const {
+  if (!can_prove_apart()) return 0;
+  const ApartTest<memory_space> test = apart_test();
+  auto first = list_.first;
+  auto second = list_.second;
+  auto touching = pair_touching_;
+  auto cohesive = pair_cohesive_;
+  int count = 0;
+  Kokkos::parallel_reduce(
+      "dem::pairs_proven_apart", Kokkos::RangePolicy<ExecSpace>(0, list_.num_pairs()),
+      KOKKOS_LAMBDA(const int p, int& n) {
+        if (touching(p) == 0 && cohesive(p) == 0 && test.proves_apart(p, first(p), second(p))) ++n;
+      },
+      count);
+  return count;
+}
+
+template <class ExecSpace>
 void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   EllipsoidPairForces<memory_space> kernel(pair_kernel_inputs());
   kernel.vdw = params_.vdw;
@@ -353,6 +389,10 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   kernel.shape_Q = shape_Q_;
   kernel.vdw_normal = pair_vdw_normal_;
   kernel.cohesive = pair_cohesive_;
+  // The sweeps are this step's, so they serve one evaluation.
+  kernel.skip_apart = params_.skip_apart_pairs && sweeps_current_ && can_prove_apart();
+  kernel.apart_test = apart_test();
+  sweeps_current_ = false;
   // The reduction counts narrow-phase iteration-cap hits (low 32 bits) and deep overlaps
   // (high bits) in the same pass.
   long long packed_flags = 0;

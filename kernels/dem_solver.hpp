@@ -40,6 +40,9 @@ struct DemParameters {
   // Host backends: treat contacts and particles several at a time in SIMD lanes (core/lanes.hpp),
   // with the scalar code's bits; false runs the scalar code (the tests compare the two).
   bool host_simd = true;
+  // Spheroid pair kernel: leave unread the pairs that the list's build-time gap, less how far the
+  // particles moved and turned since, proves apart (the same trajectory; the tests compare).
+  bool skip_apart_pairs = true;
 };
 
 // What a guard or a measurement needs after a step, reduced on the device.
@@ -112,6 +115,10 @@ class DemSolver {
   const StepTimers& timers() const { return timers_; }
   void reset_timers() { timers_ = StepTimers{}; }
   int num_candidate_pairs() const { return list_.num_pairs(); }
+  // Candidates neither touching nor cohesive that the list proves apart at the latest rebuild
+  // check: the spheroid pair kernel's next evaluation leaves them unread (0 for closed-form
+  // spheres, whose kernel tests every candidate).
+  int pairs_proven_apart() const;
   View<int*> coordination() const { return coordination_; }
   // A force per particle [N] (n x 3, zero at start) that every force evaluation adds, e.g. the
   // particle-fluid force, held fixed over the DEM sub-steps of a gas step. Write into it.
@@ -133,6 +140,8 @@ class DemSolver {
   View<double* [6]> support_matrices(View<const double* [4]> orientation) const;
   void reorder_particles(View<const int*> old_index);
   PairKernelInputs<memory_space> pair_kernel_inputs() const;
+  bool can_prove_apart() const;
+  ApartTest<memory_space> apart_test() const;
   void compute_pair_forces();
   void compute_sphere_pair_forces();
   void compute_ellipsoid_pair_forces();
@@ -178,6 +187,9 @@ class DemSolver {
   View<int*> coordination_;
   View<double* [3]> external_force_;  // per particle, added to every force evaluation (the gas's)
 
+  // The list's per-particle sweeps are those of the current positions (a rebuild check ran since
+  // the last force evaluation), so the pair kernel may skip the pairs they prove apart.
+  bool sweeps_current_ = false;
   long long step_ = 0;
   double time_ = 0;
   long long iteration_cap_hits_ = 0;

@@ -11,6 +11,7 @@
 #include "kernels/contact_geometry_lanes.hpp"
 #include "kernels/contact_load_lanes.hpp"
 #include "kernels/contact_normal.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/pair_record.hpp"
 #include "kernels/van_der_waals.hpp"
 
@@ -31,6 +32,10 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   View<double*[6]> shape_A, shape_Q;
   View<double* [3]> vdw_normal;
   View<int*> cohesive;
+  // With skip_apart, pairs not active at the last evaluation that the list proves apart
+  // (DemSolver::apart_test) are left unread.
+  bool skip_apart = false;
+  ApartTest<MemorySpace> apart_test;
 
   KOKKOS_INLINE_FUNCTION bool cohesion() const { return vdw.hamaker > 0 && vdw.h_max > 0; }
   KOKKOS_INLINE_FUNCTION double range() const {
@@ -48,11 +53,13 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   // multiplied by |r|, (r^2 - sqrt(r^T Q_i r) - sqrt(r^T Q_j r)), so the test runs for every
   // candidate without a division. A pair out of reach leaves its buffers cleared here.
   KOKKOS_FORCEINLINE_FUNCTION Screen screen(int p, Vec3& r) const {
+    const bool was_active = record.touching(p) != 0 || cohesive(p) != 0;
+    // Its buffers are already cleared, and nothing of the two particles needs loading.
+    if (skip_apart && !was_active && apart_test.proves_apart(p, first(p), second(p))) return apart;
     const int i = first(p), j = second(p);
     const Shape& si = table(shape(i));
     const Shape& sj = table(shape(j));
     r = box.displacement(load3(x, i), load3(x, j));
-    const bool was_active = record.touching(p) != 0 || cohesive(p) != 0;
     const double reach = si.bounding_radius + sj.bounding_radius + range();
     const bool both_spheres = is_sphere(si) && is_sphere(sj);
     const double r2 = norm2(r);

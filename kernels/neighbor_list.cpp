@@ -9,6 +9,7 @@
 
 #include "core/backends.hpp"
 #include "kernels/csr_sort.hpp"
+#include "kernels/separation_bound.hpp"
 
 namespace fluidize {
 
@@ -131,6 +132,24 @@ struct PartnerSearch {
   }
 };
 
+// Each pair's separation_lower_bound at the build.
+template <class ExecSpace, class PositionView, class IntView, class Support>
+Kokkos::View<double*, typename ExecSpace::memory_space> gap_bounds(const PositionView& position, const IntView& first,
+                                                                  const IntView& second, const Support& support,
+                                                                  const Box& box) {
+  Kokkos::View<double*, typename ExecSpace::memory_space> bound(
+      Kokkos::ViewAllocateWithoutInitializing("fluidize::pair_gap_bound"), first.extent(0));
+  const double coincident = -std::numeric_limits<double>::infinity();
+  Kokkos::parallel_for(
+      "fluidize::neighbor_gap_bounds", Kokkos::RangePolicy<ExecSpace>(0, static_cast<int>(first.extent(0))),
+      KOKKOS_LAMBDA(const int p) {
+        const int i = first(p), j = second(p);
+        const Vec3 r = box.displacement(load3(position, i), load3(position, j));
+        bound(p) = separation_lower_bound(r, load_symmetric(support, i), load_symmetric(support, j), coincident);
+      });
+  return bound;
+}
+
 // The half list: partners counted per particle, scanned into offsets, then filled and sorted.
 template <class ExecSpace, class Search, class IntView>
 int build_pairs(const Search& search, int n, IntView& offsets, IntView& first, IntView& second) {
@@ -186,19 +205,21 @@ void build_transpose(const IntView& second, int n, IntView& reverse_offsets, Int
   sort_rows<ExecSpace>(offsets, pairs);
 }
 
-// Largest |dx| + R 2 sin(theta/2) since the reference (a move and the farthest a turn moves a
-// surface point); non-finite counts as infinite.
+// Each particle's |dx| + R 2 sin(theta/2) since the reference (a move and the farthest a turn
+// moves a surface point), into sweep; returns the largest, a non-finite one counting as infinite.
 template <class ExecSpace, class PositionView, class ReferenceView, class OrientationView,
-          class ReferenceOrientationView, class SweepView>
+          class ReferenceOrientationView, class RadiusView, class SweepView>
 double max_sweep(const PositionView& position, const ReferenceView& reference, const OrientationView& orientation,
-                 const ReferenceOrientationView& reference_orientation, const SweepView& sweep_radius, const Box& box) {
+                 const ReferenceOrientationView& reference_orientation, const RadiusView& sweep_radius,
+                 const Box& box, const SweepView& sweep) {
   return largest_or_infinite<ExecSpace>(
       "fluidize::neighbor_max_sweep", static_cast<int>(position.extent(0)), KOKKOS_LAMBDA(const int i) {
         const double move = kx::sqrt(norm2(box.displacement(load3(reference, i), load3(position, i))));
         double c = 0;  // q_build . q = cos(theta/2) (up to sign)
         for (int k = 0; k < 4; ++k) c += reference_orientation(i, k) * orientation(i, k);
         const double sin_half = kx::sqrt(max_with(0.0, 1 - c * c));
-        return move + 2 * sweep_radius(i) * sin_half;
+        sweep(i) = move + 2 * sweep_radius(i) * sin_half;
+        return sweep(i);
       });
 }
 
@@ -253,6 +274,8 @@ void NeighborList<ExecSpace>::build(PositionView position, RadiusView radius, co
       position, radius, cell_offsets_, cell_particles_, grid_, box, skin, shapes, prune};
   num_pairs_ = neighbor_detail::build_pairs<ExecSpace>(search, n, offsets, first, second);
   neighbor_detail::build_transpose<ExecSpace>(second, n, reverse_offsets, reverse_pair);
+  gap_bound = prune ? neighbor_detail::gap_bounds<ExecSpace>(position, first, second, shapes.support, box)
+                    : Kokkos::View<double*, memory_space>{};
 
   if (reference_position_.extent(0) != position.extent(0))
     reference_position_ = Kokkos::View<double* [3], memory_space>(
@@ -264,9 +287,11 @@ void NeighborList<ExecSpace>::build(PositionView position, RadiusView radius, co
           Kokkos::ViewAllocateWithoutInitializing("fluidize::neighbor_reference_orientation"), n);
     Kokkos::deep_copy(reference_orientation_, shapes.orientation);
     sweep_radius_ = shapes.sweep_radius;
+    surface_sweep = Kokkos::View<double*, memory_space>("fluidize::surface_sweep", n);
   } else {
     reference_orientation_ = {};
     sweep_radius_ = {};
+    surface_sweep = {};
   }
   box_ = box;
   skin_ = skin;
@@ -281,7 +306,7 @@ bool NeighborList<ExecSpace>::needs_rebuild(PositionView position, OrientationVi
     if (orientation.extent(0) != position.extent(0))
       throw std::invalid_argument("NeighborList::needs_rebuild: a list built with shapes needs the orientations");
     return neighbor_detail::max_sweep<ExecSpace>(position, reference_position_, orientation, reference_orientation_,
-                                                 sweep_radius_, box_) > 0.5 * skin_;
+                                                 sweep_radius_, box_, surface_sweep) > 0.5 * skin_;
   }
   const double max_d2 = neighbor_detail::max_displacement_squared<ExecSpace>(position, reference_position_, box_);
   return max_d2 > 0.25 * skin_ * skin_;

@@ -86,6 +86,19 @@ struct CandidateShapes {
   bool enabled() const { return support.extent(0) > 0; }
 };
 
+// What a list built with shapes proves about a pair: its surface distance bound at the build
+// (NeighborList::gap_bound), less how far both particles' surfaces can have moved since
+// (NeighborList::surface_sweep), still above `beyond` (an interaction range, plus a margin for
+// rounding).
+template <class MemorySpace>
+struct ApartTest {
+  Kokkos::View<const double*, MemorySpace> gap_bound, surface_sweep;
+  double beyond = 0;
+  KOKKOS_INLINE_FUNCTION bool proves_apart(int p, int i, int j) const {
+    return gap_bound(p) - surface_sweep(i) - surface_sweep(j) > beyond;
+  }
+};
+
 template <class ExecSpace>
 class NeighborList {
  public:
@@ -113,7 +126,8 @@ class NeighborList {
 
   // True when some particle moved (minimum image) more than skin / 2 since the last build, or
   // when there was no build yet or the particle count changed. A list built with shapes counts
-  // a particle's turn too, as R 2 sin(theta/2) = 2 R sqrt(1 - (q_build . q)^2), added to its move.
+  // a particle's turn too, as R 2 sin(theta/2) = 2 R sqrt(1 - (q_build . q)^2), added to its move,
+  // and records that sweep per particle in surface_sweep.
   bool needs_rebuild(PositionView position, OrientationView orientation = {}) const;
 
   int num_pairs() const { return num_pairs_; }
@@ -138,6 +152,13 @@ class NeighborList {
   // force on a particle = sum over its own pairs, then over its reverse pairs.
   Kokkos::View<int*, memory_space> reverse_offsets;  // n + 1
   Kokkos::View<int*, memory_space> reverse_pair;     // pair indices
+  // A list built with shapes: a lower bound of each pair's surface distance at the build
+  // (kernels/separation_bound.hpp; -infinity at r = 0), and per particle how far a point of its
+  // surface can have moved since the build (|dx| + R 2 sin(theta/2), zero at the build, updated
+  // by needs_rebuild). The bound less the two sweeps still bounds the distance: the pair kernel
+  // skips the pairs it keeps apart. Both empty without shapes.
+  Kokkos::View<double*, memory_space> gap_bound;
+  Kokkos::View<double*, memory_space> surface_sweep;
 
  private:
   Kokkos::View<int*, memory_space> cell_offsets_;

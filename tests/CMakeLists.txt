@@ -9,7 +9,7 @@ fluidize_add_test(test_wall_contact SOURCES test_wall_contact.cpp LIBS fluidize_
 fluidize_add_test(test_hertz_mindlin SOURCES test_hertz_mindlin.cpp LIBS fluidize_kernels)
 fluidize_add_test(test_rigid_rotation SOURCES test_rigid_rotation.cpp LIBS fluidize_kernels)
 fluidize_add_test(test_case_file SOURCES test_case_file.cpp LIBS fluidize_io)
-fluidize_add_test(test_neighbor_list SOURCES test_neighbor_list.cpp LIBS fluidize_kernels)
+fluidize_add_test(test_neighbor_list SOURCES test_neighbor_list.cpp LIBS fluidize_kernels Eigen3::Eigen)
 fluidize_add_test(test_io SOURCES test_io.cpp LIBS fluidize_io Eigen3::Eigen)
 fluidize_add_test(test_dem_physics SOURCES test_dem_physics.cpp LIBS fluidize_dem Eigen3::Eigen)
 fluidize_add_test(test_dem_guards SOURCES test_dem_guards.cpp LIBS fluidize_dem)

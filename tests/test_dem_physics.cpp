@@ -503,46 +503,76 @@ TEST(DemPhysics, ContactHistorySurvivesARelabellingThatMirrorsThePair) {
   }
 }
 
+// A bed thrown together under gravity for the bitwise comparisons below: a jittered lattice
+// 1.9 d apart (every bounding sphere clear of the others), thrown about and falling onto the
+// floor with random spins.
+struct ThrownBed {
+  DemParameters params;
+  std::vector<PlacedParticle> placed;
+};
+
+ThrownBed thrown_bed(const std::vector<Shape>& shapes, double d, double hamaker) {
+  ThrownBed bed;
+  DemParameters& p = bed.params;
+  p.box = fluidize::testing::open_box({0, 0, 0}, {16 * d, 8 * d, 40 * d}, true);
+  p.material = elastic_material(0.3);
+  p.material.rolling_friction = 0.01 * d;
+  p.dt = 0.2 * time_step_bounds(shapes, p.material, 1.0).critical_time;
+  p.skin = 0.1 * d;
+  p.vdw.hamaker = hamaker;
+  p.vdw.h_max = hamaker > 0 ? 0.02 * d : 0;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int ix = 0; ix < 8; ++ix)
+    for (int iy = 0; iy < 4; ++iy)
+      for (int iz = 0; iz < 10; ++iz) {
+        const Vec3 c{(1.0 + 1.9 * ix) * d, (1.0 + 1.9 * iy) * d, (1.0 + 1.9 * iz) * d};
+        const Quat q = normalized(Quat{unit(rng), unit(rng), unit(rng), unit(rng)});
+        const int shape = static_cast<int>(rng() % shapes.size());
+        const Vec3 v{0.5 * unit(rng), 0.5 * unit(rng), -0.1 + 0.5 * unit(rng)};
+        const Vec3 L = 1e3 * shapes[shape].inertia.x * Vec3{unit(rng), unit(rng), unit(rng)};
+        bed.placed.push_back({shape, c + Vec3{0.01 * d * unit(rng), 0, 0}, q, v, L});
+      }
+  return bed;
+}
+
+// Components of position, velocity, angular momentum, force and orientation that differ.
+int differing_components(const Solver& a_solver, const Solver& b_solver) {
+  const auto a = fluidize::testing::read_back(a_solver.particles());
+  const auto b = fluidize::testing::read_back(b_solver.particles());
+  int different = 0;
+  for (size_t i = 0; i < a.position.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      different += a.position[i][k] != b.position[i][k] || a.velocity[i][k] != b.velocity[i][k] ||
+                   a.angular_momentum[i][k] != b.angular_momentum[i][k] || a.force[i][k] != b.force[i][k];
+      different += k == 0 && (a.orientation[i].w != b.orientation[i].w || a.orientation[i].x != b.orientation[i].x ||
+                              a.orientation[i].y != b.orientation[i].y || a.orientation[i].z != b.orientation[i].z);
+    }
+  return different;
+}
+
+std::vector<Shape> mixed_shapes(double d) {
+  return {make_spheroid(d, 1.0, density), make_spheroid(d, 2.5, density), make_spheroid(0.8 * d, 0.5, density),
+          make_spheroid(0.7 * d, 1.0, density)};
+}
+
 // The host SIMD lanes (core/lanes.hpp) treat contacts and particles several at a time with the
 // scalar code's bits: a bed of spheres, prolate and oblate spheroids thrown together under
 // gravity runs the very same trajectory with and without them, with and without cohesion. On
 // builds without lanes both runs take the scalar path and the test checks determinism only.
 TEST(DemPhysics, HostSimdLanesRunTheScalarTrajectoryBitwise) {
   const double d = 1e-4;
-  const std::vector<Shape> mixed = {make_spheroid(d, 1.0, density), make_spheroid(d, 2.5, density),
-                                    make_spheroid(0.8 * d, 0.5, density), make_spheroid(0.7 * d, 1.0, density)};
+  const std::vector<Shape> mixed = mixed_shapes(d);
   const std::vector<Shape> spheres = {make_spheroid(d, 1.0, density), make_spheroid(0.7 * d, 1.0, density)};
   // Mixed shapes without and with cohesion (the spheroid pair kernel), spheres alone (the
   // closed-form sphere kernel).
   const std::vector<std::pair<std::vector<Shape>, double>> cases = {{mixed, 0.0}, {mixed, 2.1e-21}, {spheres, 0.0}};
   for (const auto& [shapes, hamaker] : cases) {
-    DemParameters p;
-    p.box = fluidize::testing::open_box({0, 0, 0}, {16 * d, 8 * d, 40 * d}, true);
-    p.material = elastic_material(0.3);
-    p.material.rolling_friction = 0.01 * d;
-    p.dt = 0.2 * time_step_bounds(shapes, p.material, 1.0).critical_time;
-    p.skin = 0.1 * d;
-    p.vdw.hamaker = hamaker;
-    p.vdw.h_max = hamaker > 0 ? 0.02 * d : 0;
-    std::mt19937_64 rng(31);
-    std::uniform_real_distribution<double> unit(-1, 1);
-    std::vector<PlacedParticle> placed;
-    // A jittered lattice 1.9 d apart (every bounding sphere clear of the others), thrown about
-    // and falling onto the floor with random spins.
-    for (int ix = 0; ix < 8; ++ix)
-      for (int iy = 0; iy < 4; ++iy)
-        for (int iz = 0; iz < 10; ++iz) {
-          const Vec3 c{(1.0 + 1.9 * ix) * d, (1.0 + 1.9 * iy) * d, (1.0 + 1.9 * iz) * d};
-          const Quat q = normalized(Quat{unit(rng), unit(rng), unit(rng), unit(rng)});
-          const int shape = static_cast<int>(rng() % shapes.size());
-          const Vec3 v{0.5 * unit(rng), 0.5 * unit(rng), -0.1 + 0.5 * unit(rng)};
-          const Vec3 L = 1e3 * shapes[shape].inertia.x * Vec3{unit(rng), unit(rng), unit(rng)};
-          placed.push_back({shape, c + Vec3{0.01 * d * unit(rng), 0, 0}, q, v, L});
-        }
-    DemParameters scalar_p = p;
+    const ThrownBed bed = thrown_bed(shapes, d, hamaker);
+    DemParameters scalar_p = bed.params;
     scalar_p.host_simd = false;
-    Solver lanes(p, shapes, fluidize::testing::make_particles(placed));
-    Solver scalar(scalar_p, shapes, fluidize::testing::make_particles(placed));
+    Solver lanes(bed.params, shapes, fluidize::testing::make_particles(bed.placed));
+    Solver scalar(scalar_p, shapes, fluidize::testing::make_particles(bed.placed));
     lanes.initialize();
     scalar.initialize();
     long long contact_steps = 0;  // contacts summed over the steps
@@ -554,17 +584,45 @@ TEST(DemPhysics, HostSimdLanesRunTheScalarTrajectoryBitwise) {
     std::printf("[ lanes ] %zu shapes, hamaker %g: about %lld pair contacts over the steps\n", shapes.size(), hamaker,
                 contact_steps);
     EXPECT_GT(contact_steps, 20000) << "the particles should collide";
-    const auto a = fluidize::testing::read_back(lanes.particles());
-    const auto b = fluidize::testing::read_back(scalar.particles());
-    int different = 0;
-    for (size_t i = 0; i < placed.size(); ++i)
-      for (int k = 0; k < 3; ++k) {
-        different += a.position[i][k] != b.position[i][k] || a.velocity[i][k] != b.velocity[i][k] ||
-                     a.angular_momentum[i][k] != b.angular_momentum[i][k] || a.force[i][k] != b.force[i][k];
-        different += k == 0 && (a.orientation[i].w != b.orientation[i].w || a.orientation[i].x != b.orientation[i].x ||
-                                a.orientation[i].y != b.orientation[i].y || a.orientation[i].z != b.orientation[i].z);
-      }
+    const int different = differing_components(lanes, scalar);
     EXPECT_EQ(different, 0) << shapes.size() << " shapes, hamaker " << hamaker << ": " << different
                             << " components differ";
+  }
+}
+
+// The spheroid pair kernel leaves unread the pairs the list proves apart (the gap bound of its
+// build less both particles' sweeps since, kernels/neighbor_list.hpp). A proof that came too
+// late would lose a contact, or change when one starts: the thrown bed, whose particles fly,
+// spin and collide, must run the very trajectory of the kernel that tests every pair, with and
+// without cohesion, while a good share of the candidates is skipped.
+TEST(DemPhysics, SkippingPairsProvenApartKeepsTheTrajectoryBitwise) {
+  const double d = 1e-4;
+  const std::vector<Shape> mixed = mixed_shapes(d);
+  for (const double hamaker : {0.0, 2.1e-21}) {
+    const ThrownBed bed = thrown_bed(mixed, d, hamaker);
+    DemParameters every_pair = bed.params;
+    every_pair.skip_apart_pairs = false;
+    Solver skipping(bed.params, mixed, fluidize::testing::make_particles(bed.placed));
+    Solver reference(every_pair, mixed, fluidize::testing::make_particles(bed.placed));
+    skipping.initialize();
+    reference.initialize();
+    long long candidates = 0, proven_apart = 0, contact_steps = 0;
+    for (int step = 0; step < 6000; ++step) {
+      skipping.step();
+      reference.step();
+      if (step % 10 == 0) {
+        candidates += skipping.num_candidate_pairs();
+        proven_apart += skipping.pairs_proven_apart();
+        contact_steps += 10 * skipping.diagnostics().contacts;
+        EXPECT_EQ(reference.pairs_proven_apart(), skipping.pairs_proven_apart()) << "step " << step;
+      }
+    }
+    std::printf("[ apart ] hamaker %g: %.0f %% of the candidates proven apart, about %lld pair contacts\n", hamaker,
+                100.0 * proven_apart / candidates, contact_steps);
+    EXPECT_GT(contact_steps, 10000) << "the particles should collide";
+    EXPECT_GT(proven_apart, candidates / 10) << "the test should exercise the skip";
+    const int different = differing_components(skipping, reference);
+    EXPECT_EQ(different, 0) << "hamaker " << hamaker << ": " << different << " components differ";
+    EXPECT_EQ(skipping.diagnostics().contacts, reference.diagnostics().contacts);
   }
 }

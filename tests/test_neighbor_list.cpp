@@ -14,6 +14,8 @@
 #include "kernels/contact_geometry.hpp"
 #include "kernels/ellipsoid.hpp"
 #include "kernels/neighbor_list.hpp"
+#include "kernels/separation_bound.hpp"
+#include "tests/oracles/oracle_conversions.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {
@@ -393,6 +395,11 @@ Spheroids random_spheroids(int n, const Box& box, std::uint64_t seed) {
   return s;
 }
 
+// How far a turn moves a surface point per unit of 2 sin(theta/2): the bounding radius, 0 for a sphere.
+double spheroid_sweep(const Spheroids& s, int i) {
+  return s.semi_axes[i].x == s.semi_axes[i].z ? 0.0 : s.centres.radius[i];
+}
+
 struct DeviceShapes {
   Kokkos::View<double* [6], TestMemSpace> support;
   Kokkos::View<double* [4], TestMemSpace> orientation;
@@ -411,7 +418,7 @@ DeviceShapes to_device(const Spheroids& s) {
   for (int i = 0; i < n; ++i) {
     fluidize::store_symmetric(Q, i, s.frame[i].Q);
     fluidize::store_quat(q, i, s.orientation[i]);
-    sweep(i) = s.semi_axes[i].x == s.semi_axes[i].z ? 0.0 : s.centres.radius[i];
+    sweep(i) = spheroid_sweep(s, i);
   }
   Kokkos::deep_copy(d.support, Q);
   Kokkos::deep_copy(d.orientation, q);
@@ -501,6 +508,109 @@ TEST(NeighborList, PrunedPairsCannotTouchBeforeTheSkinCriterionFires) {
   }
   EXPECT_GT(near_pruned, 200) << "too few pruned pairs near the skin to test the bound";
   EXPECT_EQ(touching, 0) << "of " << pruned << " pruned pairs, moved within the skin budget";
+}
+
+// The pair kernel skips by the list's gap bound (kernels/separation_bound.hpp). Against the
+// support-function oracle's exact distance (tests/oracles, dense sampling of directions): never
+// above it, never below the line-of-centres gap, exact for two spheres; and for separated pairs
+// near it, which is what makes the skip worth having.
+TEST(NeighborList, GapBoundLiesBelowTheSurfaceDistanceAndNearIt) {
+  const int n = 1500;
+  const Box box = dense_box(n, kRadius, 13.0, true);
+  const Spheroids s = random_spheroids(n, box, 25);
+  const DeviceParticles d = to_device(s.centres);
+  const DeviceShapes shapes = to_device(s);
+  List list;
+  list.build(d.position, d.radius, box, kSkin, shapes.view(0.0));
+  const HostList h = copy_to_host(list);
+  const auto bound = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.gap_bound);
+  ASSERT_EQ(static_cast<int>(bound.extent(0)), h.num_pairs);
+  std::mt19937_64 rng(26);
+  int separated = 0, near_exact = 0, checked = 0;
+  double worst_excess = -1;
+  for (int k = 0; k < h.num_pairs; k += 7) {  // a sample: the oracle is slow
+    const int i = h.first[k], j = h.second[k];
+    const Vec3 r = minimum_image(s.centres, box, i, j);
+    const auto ei = fluidize::oracle::oracle_ellipsoid(s.orientation[i], s.semi_axes[i]);
+    const auto ej = fluidize::oracle::oracle_ellipsoid(s.orientation[j], s.semi_axes[j]);
+    const double exact = -fluidize::oracle::minimum_translation(ei.Q, ej.Q, fluidize::oracle::to_eigen(r), rng, 600).depth;
+    ++checked;
+    worst_excess = std::max(worst_excess, bound(k) - exact);
+    EXPECT_LE(bound(k), exact + 1e-12) << "pair " << i << "-" << j << ": the bound must stay below the distance";
+    EXPECT_GE(bound(k), axis_gap(s, i, j, r) - 1e-12) << "pair " << i << "-" << j;
+    const bool spheres = s.semi_axes[i].x == s.semi_axes[i].z && s.semi_axes[j].x == s.semi_axes[j].z;
+    if (spheres) {
+      EXPECT_NEAR(bound(k), fluidize::norm(r) - s.semi_axes[i].x - s.semi_axes[j].x, 1e-12);
+    }
+    if (exact > 0.01 * kRadius) {
+      ++separated;
+      near_exact += bound(k) > 0.9 * exact;
+    }
+  }
+  std::printf("[ bound ] %d pairs, %d separated: %d with the bound above 0.9 of the distance, worst excess %.2e\n",
+              checked, separated, near_exact, worst_excess);
+  EXPECT_GT(separated, 100);
+  EXPECT_GT(near_exact, 0.8 * separated) << "the second normal should land near the common normal";
+}
+
+// The skip's guarantee, end to end through the list: after every particle moved and turned
+// (within the skin budget, so no rebuild is due), needs_rebuild has recorded each surface sweep
+// |dx| + R 2 sin(theta/2), and no pair the ApartTest proves apart touches by the exact narrow
+// phase.
+TEST(NeighborList, PairsProvenApartDoNotTouchAfterTheParticlesMoveAndTurn) {
+  const int n = 1500;
+  const Box box = dense_box(n, kRadius, 13.0, true);
+  Spheroids s = random_spheroids(n, box, 27);
+  const DeviceParticles d = to_device(s.centres);
+  DeviceShapes shapes = to_device(s);
+  List list;
+  list.build(d.position, d.radius, box, kSkin, shapes.view(0.0));
+  const HostList h = copy_to_host(list);
+  std::mt19937_64 rng(28);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // Each particle spends a random part of a budget just under skin / 2, some on a move in a
+  // random direction, the rest on a turn about a random axis.
+  const double budget = 0.999 * 0.5 * kSkin;
+  auto position = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d.position);
+  auto orientation = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), shapes.orientation);
+  std::vector<double> expected_sweep(n);
+  for (int i = 0; i < n; ++i) {
+    const double spent = budget * u(rng);
+    const double move = spheroid_sweep(s, i) == 0 ? spent : spent * u(rng);
+    const Vec3 dx = move * fluidize::normalized(Vec3{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5});
+    const Vec3 moved = box.wrap(s.centres.position[i] + dx);
+    for (int k = 0; k < 3; ++k) position(i, k) = moved[k];
+    double turn_sweep = 0;
+    if (spheroid_sweep(s, i) > 0) {
+      const double angle = 2 * std::asin((spent - move) / (2 * spheroid_sweep(s, i)));
+      s.orientation[i] = fluidize::axis_angle(fluidize::normalized(Vec3{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5}), angle) *
+                         s.orientation[i];
+      turn_sweep = spent - move;
+    }
+    fluidize::store_quat(orientation, i, s.orientation[i]);
+    s.frame[i] = fluidize::ellipsoid_frame(s.orientation[i], s.semi_axes[i]);
+    s.centres.position[i] = moved;
+    expected_sweep[i] = move + turn_sweep;
+  }
+  Kokkos::deep_copy(d.position, position);
+  Kokkos::deep_copy(shapes.orientation, orientation);
+  ASSERT_FALSE(list.needs_rebuild(d.position, shapes.orientation)) << "every sweep is below skin / 2";
+  const auto sweep = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.surface_sweep);
+  for (int i = 0; i < n; ++i) ASSERT_NEAR(sweep(i), expected_sweep[i], 1e-9 * kRadius) << "particle " << i;
+
+  const fluidize::ApartTest<Kokkos::HostSpace> test{
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.gap_bound), sweep, 0.0};
+  int proven = 0, touching_proven = 0;
+  for (int p = 0; p < h.num_pairs; ++p) {
+    const int i = h.first[p], j = h.second[p];
+    if (!test.proves_apart(p, i, j)) continue;
+    ++proven;
+    touching_proven +=
+        fluidize::detect_contact(minimum_image(s.centres, box, i, j), s.frame[i], s.frame[j], -1, -1).touching;
+  }
+  std::printf("[ apart ] %d of %d pairs proven apart after the moves\n", proven, h.num_pairs);
+  EXPECT_GT(proven, h.num_pairs / 10);
+  EXPECT_EQ(touching_proven, 0) << "of " << proven << " pairs proven apart";
 }
 
 TEST(NeighborList, OrientationAwareListRebuildsWhenATurnSweepsHalfTheSkin) {
