@@ -25,7 +25,6 @@ using fluidize::testing::PlacedParticle;
 using Gas = fluidize::GasSolver<TestExecSpace>;
 using Coupling = fluidize::ParticleGasCoupling<TestExecSpace>;
 
-constexpr double pi = 3.14159265358979323846;
 
 GasParameters column(int nx, int ny, int nz, double cell, double thickness) {
   GasParameters p;
