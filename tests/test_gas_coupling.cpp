@@ -25,7 +25,6 @@ using fluidize::testing::PlacedParticle;
 using Gas = fluidize::GasSolver<TestExecSpace>;
 using Coupling = fluidize::ParticleGasCoupling<TestExecSpace>;
 
-
 GasParameters column(int nx, int ny, int nz, double cell, double thickness) {
   GasParameters p;
   p.grid.lo = {0, 0, 0};
