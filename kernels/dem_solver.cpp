@@ -1,8 +1,6 @@
 #include "kernels/dem_solver.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "core/backends.hpp"
@@ -152,8 +150,7 @@ template <class ExecSpace>
 CandidateShapes<typename ExecSpace::memory_space> DemSolver<ExecSpace>::candidate_shapes() const {
   // Closed-form sphere systems store no shape matrices, and their bounding spheres are exact.
   if (closed_form_spheres_) return {};
-  const double range = params_.vdw.hamaker > 0 && params_.vdw.h_max > 0 ? params_.vdw.h_max : 0.0;
-  return {shape_Q_, particles_.quaternion, sweep_radius_, range};
+  return {shape_Q_, particles_.quaternion, sweep_radius_, cohesion_range()};
 }
 
 template <class ExecSpace>
@@ -358,8 +355,7 @@ bool DemSolver<ExecSpace>::can_prove_apart() const {
 // keeps rounding and the GP solve's tolerance on the apart side.
 template <class ExecSpace>
 ApartTest<typename ExecSpace::memory_space> DemSolver<ExecSpace>::apart_test() const {
-  const double range = params_.vdw.hamaker > 0 && params_.vdw.h_max > 0 ? params_.vdw.h_max : 0.0;
-  return {list_.gap_bound, list_.surface_sweep, range + 1e-6 * max_bounding_radius_};
+  return {list_.gap_bound, list_.surface_sweep, cohesion_range() + 1e-6 * max_bounding_radius_};
 }
 
 template <class ExecSpace>

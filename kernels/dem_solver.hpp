@@ -140,6 +140,8 @@ class DemSolver {
   View<double* [6]> support_matrices(View<const double* [4]> orientation) const;
   void reorder_particles(View<const int*> old_index);
   PairKernelInputs<memory_space> pair_kernel_inputs() const;
+  // How far apart two particles still interact: the van der Waals h_max with cohesion, else 0.
+  double cohesion_range() const { return params_.vdw.hamaker > 0 && params_.vdw.h_max > 0 ? params_.vdw.h_max : 0.0; }
   bool can_prove_apart() const;
   ApartTest<memory_space> apart_test() const;
   void compute_pair_forces();

@@ -9,6 +9,7 @@
 // the line of centres alone, 5 % with the second normal too (3.4 % by the exact distance, which
 // costs 7x as much).
 #include "core/mat3.hpp"
+#include "kernels/ellipsoid.hpp"
 
 namespace fluidize {
 
@@ -17,11 +18,11 @@ KOKKOS_INLINE_FUNCTION double separation_lower_bound(Vec3 r, const Mat3& Qi, con
   const double d2 = norm2(r);
   if (!(d2 > 0)) return coincident;
   const double d = kx::sqrt(d2);
-  const double hi = kx::sqrt(dot(r, Qi * r)), hj = kx::sqrt(dot(r, Qj * r));  // |r| h(r^)
+  const double hi = support_height(Qi, r), hj = support_height(Qj, r);  // |r| h(r^)
   const double along_centres = d - (hi + hj) / d;
   const double l = hi / (hi + hj);
   const Vec3 n = normalized(solve_spd((1 - l) * Qi + l * Qj, r));
-  const double across = dot(n, r) - kx::sqrt(dot(n, Qi * n)) - kx::sqrt(dot(n, Qj * n));
+  const double across = dot(n, r) - support_height(Qi, n) - support_height(Qj, n);
   return max_with(along_centres, across);  // a NaN normal leaves the line of centres' bound
 }
 
