@@ -76,33 +76,55 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
   }
 
 #if FLUIDIZE_HOST_LANES
-  // Pairs [chunk * chunk_size, ...) on the host: screened one by one, the contact law of the
-  // touching ones in groups of lanes::width.
+  // Pairs [chunk * chunk_size, ...) on the host: first the distances of all, then the contact law
+  // of the touching ones in groups of lanes::width. Which pairs of a bed touch follows no pattern,
+  // and a branch per pair on it, mispredicted a third of the time, was the largest cost of the
+  // sphere step; the first loop has none (the same expressions as touch(), so the same bits).
   static constexpr int chunk_size = 64;
   struct Chunked {};
   void operator()(Chunked, const int chunk) const {
     const int begin = chunk * chunk_size;
     const int end = begin + chunk_size < num_pairs ? begin + chunk_size : num_pairs;
-    int touching[chunk_size + lanes::width];
-    contact_lanes::ContactInput in[chunk_size / lanes::width];
-    int count = 0;
+    int touching[chunk_size + lanes::width], apart[chunk_size];
+    Vec3 r[chunk_size];
+    double distance[chunk_size], overlap[chunk_size];
+    int count = 0, num_apart = 0;
     for (int p = begin; p < end; ++p) {
-      Touch t;
-      if (!touch(p, t)) continue;
+      const int n = p - begin;
+      const Shape& si = table(shape(first(p)));
+      const Shape& sj = table(shape(second(p)));
+      r[n] = box.displacement(load3(x, first(p)), load3(x, second(p)));
+      const double reach = si.bounding_radius + sj.bounding_radius;
+      const double distance2 = norm2(r[n]);
+      distance[n] = kx::sqrt(distance2);
+      overlap[n] = si.semi_axes.x + sj.semi_axes.x - distance[n];
+      const bool touches = (distance2 < reach * reach) & (overlap[n] > 0) & (distance[n] > 0);
+      touching[count] = p;
+      apart[num_apart] = p;
+      count += touches;
+      num_apart += !touches;
+    }
+    for (int a = 0; a < num_apart; ++a) record.separated(apart[a], record.touching(apart[a]) != 0);
+    contact_lanes::ContactInput in[chunk_size / lanes::width];
+    for (int c = 0; c < count; ++c) {
+      const int p = touching[c], n = p - begin;
       const int i = first(p), j = second(p);
+      const Shape& si = table(shape(i));
+      const Shape& sj = table(shape(j));
+      const Vec3 normal = r[n] / distance[n];
+      const Vec3 point = 0.5 * (si.semi_axes.x * normal + (r[n] - sj.semi_axes.x * normal));
       const SpherePair& pair = constants(p);
-      contact_lanes::ContactInput& c = in[count / lanes::width];
-      const int k = count % lanes::width;
-      c.overlap[k] = t.overlap, c.radius[k] = pair.radius, c.effective_mass[k] = pair.mass;
-      lanes::set_lane(c.normal, k, t.normal);
-      lanes::set_lane(c.point, k, t.point);
-      lanes::set_lane(c.r, k, t.r);
-      lanes::set_lane(c.v_i, k, load3(v, i));
-      lanes::set_lane(c.v_j, k, load3(v, j));
-      lanes::set_lane(c.w_i, k, load3(omega, i));
-      lanes::set_lane(c.w_j, k, load3(omega, j));
-      lanes::set_lane(c.tangential, k, load3(record.tangential, p));
-      touching[count++] = p;
+      contact_lanes::ContactInput& group = in[c / lanes::width];
+      const int k = c % lanes::width;
+      group.overlap[k] = overlap[n], group.radius[k] = pair.radius, group.effective_mass[k] = pair.mass;
+      lanes::set_lane(group.normal, k, normal);
+      lanes::set_lane(group.point, k, point);
+      lanes::set_lane(group.r, k, r[n]);
+      lanes::set_lane(group.v_i, k, load3(v, i));
+      lanes::set_lane(group.v_j, k, load3(v, j));
+      lanes::set_lane(group.w_i, k, load3(omega, i));
+      lanes::set_lane(group.w_j, k, load3(omega, j));
+      lanes::set_lane(group.tangential, k, load3(record.tangential, p));
     }
     // The last group's unused lanes repeat a contact of this chunk; their results are dropped.
     if (count % lanes::width)
