@@ -444,6 +444,29 @@ double axis_gap(const Spheroids& s, int i, int j, Vec3 r) {
   return d - fluidize::support_height(s.frame[i].Q, u) - fluidize::support_height(s.frame[j].Q, u);
 }
 
+// 1500 random spheroids in a dense periodic box, on the device, with the list of their build
+// (no van der Waals reach) and its host copy.
+struct SpheroidBed {
+  Box box;
+  Spheroids s;
+  DeviceParticles d;
+  DeviceShapes shapes;
+  List list;
+  HostList h;
+  explicit SpheroidBed(std::uint64_t seed)
+      : box(dense_box(1500, kRadius, 13.0, true)), s(random_spheroids(1500, box, seed)), d(to_device(s.centres)),
+        shapes(to_device(s)) {
+    list.build(d.position, d.radius, box, kSkin, shapes.view(0.0));
+    h = copy_to_host(list);
+  }
+  int size() const { return s.centres.size(); }
+};
+
+Vec3 random_axis(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  return fluidize::normalized(Vec3{u(rng), u(rng), u(rng)});
+}
+
 TEST(NeighborList, OrientationAwareListKeepsExactlyThePairsWithinTheSkinAlongTheAxis) {
   const int n = 1500;
   const Box box = dense_box(n, kRadius, 13.0, true);
@@ -469,14 +492,10 @@ TEST(NeighborList, OrientationAwareListKeepsExactlyThePairsWithinTheSkinAlongThe
 // pair is pushed towards the other along the line of centres and turned about a random axis,
 // splitting the budget between the two in several ways; the exact narrow phase decides.
 TEST(NeighborList, PrunedPairsCannotTouchBeforeTheSkinCriterionFires) {
-  const int n = 1500;
-  const Box box = dense_box(n, kRadius, 13.0, true);
-  const Spheroids s = random_spheroids(n, box, 22);
-  const DeviceParticles d = to_device(s.centres);
-  const DeviceShapes shapes = to_device(s);
-  List list;
-  list.build(d.position, d.radius, box, kSkin, shapes.view(0.0));
-  const HostList h = copy_to_host(list);
+  const SpheroidBed bed(22);
+  const Box& box = bed.box;
+  const Spheroids& s = bed.s;
+  const HostList& h = bed.h;
   std::vector<std::pair<int, int>> kept;
   for (int k = 0; k < h.num_pairs; ++k) kept.emplace_back(h.first[k], h.second[k]);
   std::mt19937_64 rng(23);
@@ -500,7 +519,7 @@ TEST(NeighborList, PrunedPairsCannotTouchBeforeTheSkinCriterionFires) {
         if (sweep == 0) continue;
         const double sin_half = std::min(1.0, (budget - move) / (2 * sweep));
         const double angle = 2 * std::asin(sin_half);
-        const fluidize::Quat turn = fluidize::axis_angle(fluidize::normalized(Vec3{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5}), angle);
+        const fluidize::Quat turn = fluidize::axis_angle(random_axis(rng), angle);
         frame[e] = fluidize::ellipsoid_frame(turn * s.orientation[ends[e]], s.semi_axes[ends[e]]);
       }
       if (fluidize::detect_contact(moved_r, frame[0], frame[1], -1, -1).touching) ++touching;
@@ -515,15 +534,11 @@ TEST(NeighborList, PrunedPairsCannotTouchBeforeTheSkinCriterionFires) {
 // above it, never below the line-of-centres gap, exact for two spheres; and for separated pairs
 // near it, which is what makes the skip worth having.
 TEST(NeighborList, GapBoundLiesBelowTheSurfaceDistanceAndNearIt) {
-  const int n = 1500;
-  const Box box = dense_box(n, kRadius, 13.0, true);
-  const Spheroids s = random_spheroids(n, box, 25);
-  const DeviceParticles d = to_device(s.centres);
-  const DeviceShapes shapes = to_device(s);
-  List list;
-  list.build(d.position, d.radius, box, kSkin, shapes.view(0.0));
-  const HostList h = copy_to_host(list);
-  const auto bound = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.gap_bound);
+  const SpheroidBed bed(25);
+  const Box& box = bed.box;
+  const Spheroids& s = bed.s;
+  const HostList& h = bed.h;
+  const auto bound = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.list.gap_bound);
   ASSERT_EQ(static_cast<int>(bound.extent(0)), h.num_pairs);
   std::mt19937_64 rng(26);
   int separated = 0, near_exact = 0, checked = 0;
@@ -558,14 +573,14 @@ TEST(NeighborList, GapBoundLiesBelowTheSurfaceDistanceAndNearIt) {
 // |dx| + R 2 sin(theta/2), and no pair the ApartTest proves apart touches by the exact narrow
 // phase.
 TEST(NeighborList, PairsProvenApartDoNotTouchAfterTheParticlesMoveAndTurn) {
-  const int n = 1500;
-  const Box box = dense_box(n, kRadius, 13.0, true);
-  Spheroids s = random_spheroids(n, box, 27);
-  const DeviceParticles d = to_device(s.centres);
-  DeviceShapes shapes = to_device(s);
-  List list;
-  list.build(d.position, d.radius, box, kSkin, shapes.view(0.0));
-  const HostList h = copy_to_host(list);
+  SpheroidBed bed(27);
+  const int n = bed.size();
+  const Box& box = bed.box;
+  Spheroids& s = bed.s;
+  const DeviceParticles& d = bed.d;
+  DeviceShapes& shapes = bed.shapes;
+  List& list = bed.list;
+  const HostList& h = bed.h;
   std::mt19937_64 rng(28);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   // Each particle spends a random part of a budget just under skin / 2, some on a move in a
@@ -577,14 +592,13 @@ TEST(NeighborList, PairsProvenApartDoNotTouchAfterTheParticlesMoveAndTurn) {
   for (int i = 0; i < n; ++i) {
     const double spent = budget * u(rng);
     const double move = spheroid_sweep(s, i) == 0 ? spent : spent * u(rng);
-    const Vec3 dx = move * fluidize::normalized(Vec3{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5});
+    const Vec3 dx = move * random_axis(rng);
     const Vec3 moved = box.wrap(s.centres.position[i] + dx);
     for (int k = 0; k < 3; ++k) position(i, k) = moved[k];
     double turn_sweep = 0;
     if (spheroid_sweep(s, i) > 0) {
       const double angle = 2 * std::asin((spent - move) / (2 * spheroid_sweep(s, i)));
-      s.orientation[i] = fluidize::axis_angle(fluidize::normalized(Vec3{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5}), angle) *
-                         s.orientation[i];
+      s.orientation[i] = fluidize::axis_angle(random_axis(rng), angle) * s.orientation[i];
       turn_sweep = spent - move;
     }
     fluidize::store_quat(orientation, i, s.orientation[i]);
