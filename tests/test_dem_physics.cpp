@@ -551,6 +551,26 @@ int differing_components(const Solver& a_solver, const Solver& b_solver) {
   return different;
 }
 
+// A bed run twice in lock-step: `a` with the bed's parameters, `b` with `b_params`.
+struct SideBySide {
+  Solver a, b;
+  SideBySide(const ThrownBed& bed, const std::vector<Shape>& shapes, const DemParameters& b_params)
+      : a(bed.params, shapes, fluidize::testing::make_particles(bed.placed)),
+        b(b_params, shapes, fluidize::testing::make_particles(bed.placed)) {
+    a.initialize();
+    b.initialize();
+  }
+  // sample(step) after every tenth step.
+  template <class Sample>
+  void run(int steps, Sample sample) {
+    for (int step = 0; step < steps; ++step) {
+      a.step();
+      b.step();
+      if (step % 10 == 0) sample(step);
+    }
+  }
+};
+
 std::vector<Shape> mixed_shapes(double d) {
   return {make_spheroid(d, 1.0, density), make_spheroid(d, 2.5, density), make_spheroid(0.8 * d, 0.5, density),
           make_spheroid(0.7 * d, 1.0, density)};
@@ -571,16 +591,11 @@ TEST(DemPhysics, HostSimdLanesRunTheScalarTrajectoryBitwise) {
     const ThrownBed bed = thrown_bed(shapes, d, hamaker);
     DemParameters scalar_p = bed.params;
     scalar_p.host_simd = false;
-    Solver lanes(bed.params, shapes, fluidize::testing::make_particles(bed.placed));
-    Solver scalar(scalar_p, shapes, fluidize::testing::make_particles(bed.placed));
-    lanes.initialize();
-    scalar.initialize();
+    SideBySide lanes_and_scalar(bed, shapes, scalar_p);
+    const Solver& lanes = lanes_and_scalar.a;
+    const Solver& scalar = lanes_and_scalar.b;
     long long contact_steps = 0;  // contacts summed over the steps
-    for (int step = 0; step < 10000; ++step) {
-      lanes.step();
-      scalar.step();
-      if (step % 10 == 0) contact_steps += 10 * lanes.diagnostics().contacts;
-    }
+    lanes_and_scalar.run(10000, [&](int) { contact_steps += 10 * lanes_and_scalar.a.diagnostics().contacts; });
     std::printf("[ lanes ] %zu shapes, hamaker %g: about %lld pair contacts over the steps\n", shapes.size(), hamaker,
                 contact_steps);
     EXPECT_GT(contact_steps, 20000) << "the particles should collide";
@@ -602,21 +617,16 @@ TEST(DemPhysics, SkippingPairsProvenApartKeepsTheTrajectoryBitwise) {
     const ThrownBed bed = thrown_bed(mixed, d, hamaker);
     DemParameters every_pair = bed.params;
     every_pair.skip_apart_pairs = false;
-    Solver skipping(bed.params, mixed, fluidize::testing::make_particles(bed.placed));
-    Solver reference(every_pair, mixed, fluidize::testing::make_particles(bed.placed));
-    skipping.initialize();
-    reference.initialize();
+    SideBySide both(bed, mixed, every_pair);
+    Solver& skipping = both.a;
+    Solver& reference = both.b;
     long long candidates = 0, proven_apart = 0, contact_steps = 0;
-    for (int step = 0; step < 6000; ++step) {
-      skipping.step();
-      reference.step();
-      if (step % 10 == 0) {
-        candidates += skipping.num_candidate_pairs();
-        proven_apart += skipping.pairs_proven_apart();
-        contact_steps += 10 * skipping.diagnostics().contacts;
-        EXPECT_EQ(reference.pairs_proven_apart(), skipping.pairs_proven_apart()) << "step " << step;
-      }
-    }
+    both.run(6000, [&](int step) {
+      candidates += skipping.num_candidate_pairs();
+      proven_apart += skipping.pairs_proven_apart();
+      contact_steps += 10 * skipping.diagnostics().contacts;
+      EXPECT_EQ(reference.pairs_proven_apart(), skipping.pairs_proven_apart()) << "step " << step;
+    });
     std::printf("[ apart ] hamaker %g: %.0f %% of the candidates proven apart, about %lld pair contacts\n", hamaker,
                 100.0 * proven_apart / candidates, contact_steps);
     EXPECT_GT(contact_steps, 10000) << "the particles should collide";
