@@ -73,6 +73,7 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
   bounding_radius_ = View<double*>("bounding_radius", n);
   sweep_radius_ = View<double*>("sweep_radius", n);
   wall_history_ = View<double* [wall_count][3]>("wall_history", n);
+  walls_with_history_ = View<int*>("walls_with_history", n);
   wall_touching_ = View<int*>("wall_touching", n);
   wall_overlap_ratio_ = View<double*>("wall_overlap_ratio", n);
   wall_force_z_ = View<double* [2]>("wall_force_z", n);
@@ -108,6 +109,21 @@ void DemSolver<ExecSpace>::update_shape_frames() {
   Kokkos::parallel_for(
       "dem::shape_frames", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()),
       KOKKOS_LAMBDA(const int i) { frames.store(i, load_quat(q, i), load3(L, i), table(shape(i))); });
+}
+
+// The gather keeps these bits as it writes the histories; a restart, which sets the histories
+// directly, derives them here.
+template <class ExecSpace>
+void DemSolver<ExecSpace>::mark_walls_with_history() {
+  auto history = wall_history_;
+  auto bits = walls_with_history_;
+  Kokkos::parallel_for(
+      "dem::walls_with_history", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()), KOKKOS_LAMBDA(const int i) {
+        int with_history = 0;
+        for (int w = 0; w < wall_count; ++w)
+          if (history(i, w, 0) != 0 || history(i, w, 1) != 0 || history(i, w, 2) != 0) with_history |= 1 << w;
+        bits(i) = with_history;
+      });
 }
 
 template <class ExecSpace>
@@ -234,6 +250,7 @@ void DemSolver<ExecSpace>::reorder_particles(View<const int*> old_index) {
   reorder_rows<ExecSpace>(particles_.force, old_index);
   reorder_rows<ExecSpace>(particles_.torque, old_index);
   reorder_rows<ExecSpace>(wall_history_, old_index);
+  reorder_rows<ExecSpace>(walls_with_history_, old_index);
   reorder_rows<ExecSpace>(wall_touching_, old_index);
   reorder_rows<ExecSpace>(wall_overlap_ratio_, old_index);
   reorder_rows<ExecSpace>(wall_force_z_, old_index);
@@ -436,6 +453,7 @@ void DemSolver<ExecSpace>::gather_forces_and_walls(bool finish_kick) {
   auto shape = particles_.shape;
   auto table = shapes_.device;
   auto wall_history = wall_history_;
+  auto walls_with_history = walls_with_history_;
   auto wall_touching = wall_touching_;
   auto wall_overlap_ratio = wall_overlap_ratio_;
   auto wall_force_z = wall_force_z_;
@@ -479,7 +497,15 @@ void DemSolver<ExecSpace>::gather_forces_and_walls(bool finish_kick) {
         int touching_walls = 0;
         double worst = 0;
         double floor_z = 0, walls_z = 0;
-        for (int w = 0; w < wall_count; ++w) {
+        // Most particles are out of every wall's reach and hold no history at any; for them the
+        // loop below would add +0 loads (no sum changes) and write nothing, and reading the
+        // histories to learn that was the larger part of its cost: the bits say it.
+        const int had_history = walls_with_history(i);
+        bool near_walls = had_history != 0;
+        for (int w = 0; w < wall_count; ++w)
+          near_walls |= walls.active[w] && dot(c - walls.point[w], walls.normal[w]) < s.bounding_radius + wall_range;
+        int with_history = 0;
+        for (int w = 0; near_walls && w < wall_count; ++w) {
           Vec3 from_wall{};
           const Vec3 history{wall_history(i, w, 0), wall_history(i, w, 1), wall_history(i, w, 2)};
           Vec3 updated{};
@@ -513,7 +539,9 @@ void DemSolver<ExecSpace>::gather_forces_and_walls(bool finish_kick) {
           // was a fifth of the gather's memory traffic.
           if (updated.x != history.x || updated.y != history.y || updated.z != history.z)
             for (int k = 0; k < 3; ++k) wall_history(i, w, k) = updated[k];
+          if (updated.x != 0 || updated.y != 0 || updated.z != 0) with_history |= 1 << w;
         }
+        if (with_history != had_history) walls_with_history(i) = with_history;
         wall_touching(i) = touching_walls;
         wall_overlap_ratio(i) = worst;
         wall_force_z(i, 0) = floor_z;

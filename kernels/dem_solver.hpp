@@ -150,6 +150,7 @@ class DemSolver {
   void gather_forces_and_walls(bool finish_kick);
   void update_bounding_radii();
   void update_shape_frames();
+  void mark_walls_with_history();
   OrientationFrames<memory_space> orientation_frames() const;
 
  private:
@@ -183,6 +184,7 @@ class DemSolver {
   View<int*> pair_touching_;
 
   View<double* [wall_count][3]> wall_history_;
+  View<int*> walls_with_history_;  // per particle: bit w set where wall_history_(i, w) is not zero
   View<int*> wall_touching_;
   View<double*> wall_overlap_ratio_;
   View<double* [2]> wall_force_z_;  // per particle: floor's z force, all walls' z force

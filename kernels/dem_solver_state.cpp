@@ -133,6 +133,7 @@ void DemSolver<ExecSpace>::restart_from(const DemHostState& s) {
   from_host_vector(particles_.force, s.force, "force");
   from_host_vector(particles_.torque, s.torque, "torque");
   from_host_vector(wall_history_, s.wall_history, "wall_history");
+  mark_walls_with_history();
   update_bounding_radii();
   update_shape_frames();
 

@@ -576,6 +576,62 @@ std::vector<Shape> mixed_shapes(double d) {
           make_spheroid(0.7 * d, 1.0, density)};
 }
 
+bool holds_wall_history(const DemHostState& state) {
+  for (const double h : state.wall_history)
+    if (h != 0) return true;
+  return false;
+}
+
+// A wall contact's tangential history ends the step the particle leaves the wall. The gather
+// skips the walls of particles out of reach that hold no history, and knows which hold one from
+// bits it keeps; a restart sets the histories directly and must derive the bits, or a sphere
+// that leaves the floor right after it keeps its old history into the next impact. A sphere
+// thrown at the floor with spin bounces on; the run restarted at its last step in the first
+// contact must drop the history when the sphere leaves, and run as the uninterrupted one.
+TEST(DemPhysics, RestartAtTheLastStepOfAWallContactRunsTheUninterruptedTrajectory) {
+  const double d = 1e-3;
+  const std::vector<Shape> shapes = {make_spheroid(d, 1.0, density)};
+  DemParameters p;
+  p.box = fluidize::testing::open_box({0, 0, 0}, {20 * d, 20 * d, 20 * d});
+  p.material = elastic_material(0.3);
+  p.gravity = {0, 0, -9.81};
+  p.dt = 0.2 * time_step_bounds(shapes, p.material, 1.0).critical_time;
+  p.skin = 0.1 * d;
+  const Vec3 spin = 2e3 * shapes[0].inertia.x * Vec3{0.3, -1.0, 0.2};
+  const std::vector<PlacedParticle> thrown = {{0, {10 * d, 10 * d, 0.6 * d}, Quat{1, 0, 0, 0}, {0.05, 0.02, -0.2}, spin}};
+
+  // Up to the step at whose end the first contact's history is gone.
+  Solver whole(p, shapes, fluidize::testing::make_particles(thrown));
+  whole.initialize();
+  std::vector<DemHostState> states;
+  for (int step = 1; step < 20000; ++step) {
+    whole.step();
+    states.push_back(whole.export_state());
+    if (states.size() > 1 && holds_wall_history(states[states.size() - 2]) && !holds_wall_history(states.back())) break;
+  }
+  ASSERT_FALSE(holds_wall_history(states.back())) << "the sphere should hit the floor and leave it";
+  const DemHostState& last_in_contact = states[states.size() - 2];
+
+  Solver after(p, shapes, fluidize::testing::make_particles(thrown));
+  after.restart_from(last_in_contact);
+  after.step();  // to the step `whole` is at
+  EXPECT_FALSE(holds_wall_history(after.export_state())) << "the history must end when the sphere leaves";
+  int impacts = 0, first_difference = -1;
+  bool in_contact = false;
+  for (int step = 0; step < static_cast<int>(0.05 / p.dt); ++step) {
+    whole.step();
+    after.step();
+    const bool holds = holds_wall_history(whole.export_state());
+    impacts += holds && !in_contact;
+    in_contact = holds;
+    if (first_difference < 0 && whole.export_state().wall_history != after.export_state().wall_history)
+      first_difference = step;
+  }
+  EXPECT_GE(impacts, 1) << "the sphere should hit the floor again";
+  EXPECT_EQ(first_difference, -1) << "the wall histories differ from this step after the restart on";
+  EXPECT_EQ(differing_components(whole, after), 0);
+}
+
 // The host SIMD lanes (core/lanes.hpp) treat contacts and particles several at a time with the
 // scalar code's bits: a bed of spheres, prolate and oblate spheroids thrown together under
 // gravity runs the very same trajectory with and without them, with and without cohesion. On
