@@ -79,30 +79,41 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
   // Pairs [chunk * chunk_size, ...) on the host: first the distances of all, then the contact law
   // of the touching ones in groups of lanes::width. Which pairs of a bed touch follows no pattern,
   // and a branch per pair on it, mispredicted a third of the time, was the largest cost of the
-  // sphere step; the first loop has none (the same expressions as touch(), so the same bits).
+  // sphere step; the first loops have none (the same expressions as touch(), so the same bits).
   static constexpr int chunk_size = 64;
   struct Chunked {};
   void operator()(Chunked, const int chunk) const {
     const int begin = chunk * chunk_size;
     const int end = begin + chunk_size < num_pairs ? begin + chunk_size : num_pairs;
-    int touching[chunk_size + lanes::width], apart[chunk_size];
-    Vec3 r[chunk_size];
-    double distance[chunk_size], overlap[chunk_size];
-    int count = 0, num_apart = 0;
-    for (int p = begin; p < end; ++p) {
-      const int n = p - begin;
+    const int size = end - begin;
+    // The loads, then the arithmetic in arrays (which the compiler runs in SIMD registers: the
+    // square roots one after another were the latency of the pass), then the lists.
+    double rx[chunk_size], ry[chunk_size], rz[chunk_size], contact[chunk_size], reach2[chunk_size];
+    for (int n = 0; n < size; ++n) {
+      const int p = begin + n;
       const Shape& si = table(shape(first(p)));
       const Shape& sj = table(shape(second(p)));
-      r[n] = box.displacement(load3(x, first(p)), load3(x, second(p)));
+      const Vec3 r = box.displacement(load3(x, first(p)), load3(x, second(p)));
+      rx[n] = r.x, ry[n] = r.y, rz[n] = r.z;
+      contact[n] = si.semi_axes.x + sj.semi_axes.x;
       const double reach = si.bounding_radius + sj.bounding_radius;
-      const double distance2 = norm2(r[n]);
+      reach2[n] = reach * reach;
+    }
+    double distance[chunk_size], overlap[chunk_size];
+    int touches[chunk_size];
+    for (int n = 0; n < size; ++n) {
+      const double distance2 = rx[n] * rx[n] + ry[n] * ry[n] + rz[n] * rz[n];  // as norm2
       distance[n] = kx::sqrt(distance2);
-      overlap[n] = si.semi_axes.x + sj.semi_axes.x - distance[n];
-      const bool touches = (distance2 < reach * reach) & (overlap[n] > 0) & (distance[n] > 0);
-      touching[count] = p;
-      apart[num_apart] = p;
-      count += touches;
-      num_apart += !touches;
+      overlap[n] = contact[n] - distance[n];
+      touches[n] = (distance2 < reach2[n]) & (overlap[n] > 0) & (distance[n] > 0);
+    }
+    int touching[chunk_size + lanes::width], apart[chunk_size];
+    int count = 0, num_apart = 0;
+    for (int n = 0; n < size; ++n) {
+      touching[count] = begin + n;
+      apart[num_apart] = begin + n;
+      count += touches[n];
+      num_apart += 1 - touches[n];
     }
     for (int a = 0; a < num_apart; ++a) record.separated(apart[a], record.touching(apart[a]) != 0);
     contact_lanes::ContactInput in[chunk_size / lanes::width];
@@ -111,15 +122,16 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
       const int i = first(p), j = second(p);
       const Shape& si = table(shape(i));
       const Shape& sj = table(shape(j));
-      const Vec3 normal = r[n] / distance[n];
-      const Vec3 point = 0.5 * (si.semi_axes.x * normal + (r[n] - sj.semi_axes.x * normal));
+      const Vec3 r{rx[n], ry[n], rz[n]};
+      const Vec3 normal = r / distance[n];
+      const Vec3 point = 0.5 * (si.semi_axes.x * normal + (r - sj.semi_axes.x * normal));
       const SpherePair& pair = constants(p);
       contact_lanes::ContactInput& group = in[c / lanes::width];
       const int k = c % lanes::width;
       group.overlap[k] = overlap[n], group.radius[k] = pair.radius, group.effective_mass[k] = pair.mass;
       lanes::set_lane(group.normal, k, normal);
       lanes::set_lane(group.point, k, point);
-      lanes::set_lane(group.r, k, r[n]);
+      lanes::set_lane(group.r, k, r);
       lanes::set_lane(group.v_i, k, load3(v, i));
       lanes::set_lane(group.v_j, k, load3(v, j));
       lanes::set_lane(group.w_i, k, load3(omega, i));
