@@ -2,6 +2,7 @@
 // time split into broad phase, narrow phase, forces and integration. Threads come from the
 // environment (OMP_NUM_THREADS); scripts/bench.sh runs 1 and 2 and writes BENCHMARKS.md.
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -64,8 +65,8 @@ int run_bench(const BenchOptions& o) {
     std::printf("| alpha | particles | threads | U [m/s] | DEM steps per gas step | coupled DEM steps/s | particle-steps/s | gas + coupling share | DEM share |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
   } else {
-    std::printf("| alpha | particles | threads | contacts/particle | candidate pairs | particle-steps/s | broad | narrow | forces | integrate |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| alpha | particles | threads | contacts/particle | candidate pairs | particle-steps/s | broad | narrow | forces | integrate | proven apart |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   for (double alpha : o.alphas) {
     const CaseConfig config = bench_case(o, alpha);
@@ -137,9 +138,12 @@ int run_bench(const BenchOptions& o) {
     const int n = solver.particles().size();
     const double rate = double(n) * o.steps / wall;
     auto pct = [&](double x) { return 100.0 * x / t.total(); };
-    std::printf("| %g | %d | %d | %.2f | %d | %.3g M | %.0f %% | %.0f %% | %.0f %% | %.0f %% |\n", alpha, n, threads,
-                2.0 * d.contacts / n, solver.num_candidate_pairs(), rate / 1e6, pct(t.broad_phase),
-                pct(t.narrow_phase), pct(t.forces), pct(t.integration));
+    // The share of the candidates the spheroid kernel leaves unread at the last step (spheres:
+    // 0, their kernel tests every candidate).
+    const double apart = 100.0 * solver.pairs_proven_apart() / std::max(1, solver.num_candidate_pairs());
+    std::printf("| %g | %d | %d | %.2f | %d | %.3g M | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% |\n", alpha, n,
+                threads, 2.0 * d.contacts / n, solver.num_candidate_pairs(), rate / 1e6, pct(t.broad_phase),
+                pct(t.narrow_phase), pct(t.forces), pct(t.integration), apart);
     std::fflush(stdout);
   }
   return exit_ok;

@@ -105,6 +105,13 @@ add_test(NAME cli_run_bad_sweep COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:f
          "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-sweep.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_bad_sweep"
          -DEXPECT_RC=2 "-DEXPECT_TEXT=gas.sweep.hold_time: .* is shorter than two gas steps"
          -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
+# `fluidize bench` on a small bed: its row keeps the columns scripts/bench-liggghts.sh reads (4th
+# contacts per particle, 6th the rate), and the spheroid kernel leaves some candidates unread.
+add_test(NAME cli_bench_small_bed COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
+         "-DARGS=bench;--particles;200;--steps;20;--settle-time;0.02;--alpha;2.5;--bed-dir;${CMAKE_CURRENT_BINARY_DIR}/cli_bench_beds"
+         -DEXPECT_RC=0
+         "-DEXPECT_TEXT=\\| 2.5 \\| 200 \\| [0-9]+ \\| [0-9.]+ \\| [0-9]+ \\| [0-9.]+ M \\| [0-9]+ % \\| [0-9]+ % \\| [0-9]+ % \\| [0-9]+ % \\| [1-9][0-9]* % \\|"
+         -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
 # The coarse-bed acceptance (about 30 minutes on 2 cores; OpenMP builds only, the sanitizer build
 # would take hours): the fixed bed follows Ergun, the fluidized bed carries its buoyant weight
 # within the issue's 3 %. Measured (2026-12-15): 0.96 of Ergun at 0.1 and 0.2 m/s, 0.988 of the
