@@ -30,6 +30,23 @@ inline void copy_lane(ContactInput& c, int to, int from) {
     copy_lane(*a, to, from);
 }
 
+// Lane k of c: pair p of a pair kernel's inputs, with the contact geometry the kernel found
+// (r = c_j - c_i); the two particles' velocities and the pair's spring are loaded here.
+template <class MemorySpace>
+inline void set_contact_lane(ContactInput& c, int k, const PairKernelInputs<MemorySpace>& in, int p, Vec3 r,
+                             double overlap, double radius, double effective_mass, Vec3 normal, Vec3 point) {
+  const int i = in.first(p), j = in.second(p);
+  c.overlap[k] = overlap, c.radius[k] = radius, c.effective_mass[k] = effective_mass;
+  lanes::set_lane(c.normal, k, normal);
+  lanes::set_lane(c.point, k, point);
+  lanes::set_lane(c.r, k, r);
+  lanes::set_lane(c.v_i, k, load3(in.v, i));
+  lanes::set_lane(c.v_j, k, load3(in.v, j));
+  lanes::set_lane(c.w_i, k, load3(in.omega, i));
+  lanes::set_lane(c.w_j, k, load3(in.omega, j));
+  lanes::set_lane(c.tangential, k, load3(in.record.tangential, p));
+}
+
 struct LoadLanes {
   lanes::Vec3 force_i, torque_i, torque_j;
 };

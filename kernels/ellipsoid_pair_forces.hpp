@@ -174,20 +174,6 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   // in lanes too, and the bookkeeping (and cohesion) pair by pair.
   static constexpr int chunk_size = 64;
   struct Chunked {};
-  void set_contact_lane(contact_lanes::ContactInput& c, int k, int p, Vec3 r,
-                        const ContactGeometry& g) const {
-    const int i = first(p), j = second(p);
-    c.overlap[k] = g.overlap, c.radius[k] = g.radius;
-    c.effective_mass[k] = effective_mass(table(shape(i)), table(shape(j)));
-    lanes::set_lane(c.normal, k, g.normal);
-    lanes::set_lane(c.point, k, g.point);
-    lanes::set_lane(c.r, k, r);
-    lanes::set_lane(c.v_i, k, load3(v, i));
-    lanes::set_lane(c.v_j, k, load3(v, j));
-    lanes::set_lane(c.w_i, k, load3(omega, i));
-    lanes::set_lane(c.w_j, k, load3(omega, j));
-    lanes::set_lane(c.tangential, k, load3(record.tangential, p));
-  }
   void operator()(Chunked, const int chunk, long long& flags) const {
     const int begin = chunk * chunk_size;
     const int end = begin + chunk_size < num_pairs ? begin + chunk_size : num_pairs;
@@ -227,7 +213,9 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         if ((deep_lanes >> k) & 1) g[k] = solved_geometry(pairs[k], r[first_lane + k]);
         refine(pairs[k], r[first_lane + k], g[k]);
         if (!g[k].touching) continue;
-        set_contact_lane(c, k, pairs[k], r[first_lane + k], g[k]);
+        const double mass = effective_mass(table(shape(first(pairs[k]))), table(shape(second(pairs[k]))));
+        contact_lanes::set_contact_lane(c, k, *this, pairs[k], r[first_lane + k], g[k].overlap, g[k].radius, mass,
+                                        g[k].normal, g[k].point);
         touching = k;
       }
       if (touching >= 0) {

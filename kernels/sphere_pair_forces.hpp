@@ -119,24 +119,14 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
     contact_lanes::ContactInput in[chunk_size / lanes::width];
     for (int c = 0; c < count; ++c) {
       const int p = touching[c], n = p - begin;
-      const int i = first(p), j = second(p);
-      const Shape& si = table(shape(i));
-      const Shape& sj = table(shape(j));
+      const Shape& si = table(shape(first(p)));
+      const Shape& sj = table(shape(second(p)));
       const Vec3 r{rx[n], ry[n], rz[n]};
       const Vec3 normal = r / distance[n];
       const Vec3 point = 0.5 * (si.semi_axes.x * normal + (r - sj.semi_axes.x * normal));
       const SpherePair& pair = constants(p);
-      contact_lanes::ContactInput& group = in[c / lanes::width];
-      const int k = c % lanes::width;
-      group.overlap[k] = overlap[n], group.radius[k] = pair.radius, group.effective_mass[k] = pair.mass;
-      lanes::set_lane(group.normal, k, normal);
-      lanes::set_lane(group.point, k, point);
-      lanes::set_lane(group.r, k, r);
-      lanes::set_lane(group.v_i, k, load3(v, i));
-      lanes::set_lane(group.v_j, k, load3(v, j));
-      lanes::set_lane(group.w_i, k, load3(omega, i));
-      lanes::set_lane(group.w_j, k, load3(omega, j));
-      lanes::set_lane(group.tangential, k, load3(record.tangential, p));
+      contact_lanes::set_contact_lane(in[c / lanes::width], c % lanes::width, *this, p, r, overlap[n], pair.radius,
+                                      pair.mass, normal, point);
     }
     // The last group's unused lanes repeat a contact of this chunk; their results are dropped.
     if (count % lanes::width)
