@@ -14,7 +14,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(FLUIDIZE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(FLUIDIZE_BUILD_BENCHMARKS "Build the benchmark app" ON)
 option(FLUIDIZE_WERROR "Treat warnings in Fluidize code as errors" ON)
 option(FLUIDIZE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 

@@ -9,7 +9,7 @@
 #include "fluid/cfd_dem_coupler.hpp"
 #include "io/case_config.hpp"
 #include "kernels/dem_solver.hpp"
-#include "kernels/particle_insertion.hpp"
+#include "kernels/setup/particle_insertion.hpp"
 
 namespace fluidize {
 

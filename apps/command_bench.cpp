@@ -13,6 +13,7 @@
 #include "apps/cli_errors.hpp"
 #include "apps/commands.hpp"
 #include "apps/dem_checkpoint.hpp"
+#include "core/constants.hpp"
 #include "io/checkpoint.hpp"
 
 namespace fluidize::cli {
@@ -39,7 +40,7 @@ CaseConfig bench_case(const BenchOptions& o, double alpha) {
   c.domain.thickness = 6 * d;
   c.domain.height = 480 * d;
   // A dense random fill (solid fraction ~0.28) just above the floor, so the bed forms quickly.
-  const double volume = o.particles * M_PI / 6 * d * d * d;
+  const double volume = o.particles * pi / 6 * d * d * d;
   c.insertion.region_bottom = 2 * d;
   c.insertion.region_top = std::min(c.insertion.region_bottom + volume / (0.28 * 60 * d * 6 * d), 470 * d);
   c.insertion.max_attempts_per_particle = 20000;

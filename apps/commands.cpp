@@ -11,9 +11,6 @@ namespace fluidize::cli {
 
 void register_commands(CLI::App& app, Commands& commands) {
   commands.info = app.add_subcommand("info", "Print version, Kokkos version, backends, threads and devices");
-  commands.demo = app.add_subcommand("demo", "Run a small parallel kernel on the default execution space");
-  commands.demo->add_option("--size", commands.demo_options.size, "Number of elements")
-      ->check(CLI::Range(1, 200000));
 
   commands.run = app.add_subcommand("run", "Run a case: insertion, pouring, settling (see docs/case-file.md)");
   RunOptions& r = commands.run_options;
@@ -65,7 +62,6 @@ int run_selected(CLI::App& app, Commands& commands) {
   Kokkos::ScopeGuard kokkos_scope;
   try {
     if (commands.info->parsed()) return run_info();
-    if (commands.demo->parsed()) return run_demo(commands.demo_options);
     if (commands.run->parsed()) return run_case(commands.run_options);
     if (commands.bench->parsed()) return run_bench(commands.bench_options);
     if (commands.vdw->parsed()) return run_vdw(commands.vdw_options);

@@ -9,10 +9,6 @@
 
 namespace fluidize::cli {
 
-struct DemoOptions {
-  int size = 100000;
-};
-
 struct BenchOptions {
   std::vector<double> alphas{1.0, 0.5, 2.5};
   int particles = 18000;
@@ -34,8 +30,6 @@ struct VdwOptions {
 
 struct Commands {
   CLI::App* info = nullptr;
-  CLI::App* demo = nullptr;
-  DemoOptions demo_options;
   CLI::App* run = nullptr;
   RunOptions run_options;
   CLI::App* bench = nullptr;
@@ -53,7 +47,6 @@ bool is_subcommand(const CLI::App& app, const std::string& name);
 int run_selected(CLI::App& app, Commands& commands);
 
 int run_info();
-int run_demo(const DemoOptions& options);
 int run_bench(const BenchOptions& options);
 int run_vdw(const VdwOptions& options);
 

@@ -14,8 +14,8 @@
 #include "apps/case_setup.hpp"
 #include "apps/dem_checkpoint.hpp"
 #include "apps/gas_run_report.hpp"
-#include "apps/gas_sweep.hpp"
 #include "apps/gas_state_io.hpp"
+#include "apps/gas_sweep.hpp"
 #include "apps/progress_line.hpp"
 #include "core/runtime_info.hpp"
 #include "io/case_file.hpp"
@@ -23,7 +23,7 @@
 #include "io/json_writer.hpp"
 #include "io/particle_snapshot.hpp"
 #include "io/timeseries.hpp"
-#include "kernels/packing_analysis.hpp"
+#include "kernels/analysis/packing_analysis.hpp"
 
 namespace fluidize {
 

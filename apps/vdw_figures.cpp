@@ -7,17 +7,17 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/constants.hpp"
 #include "core/quaternion.hpp"
 #include "core/shape.hpp"
-#include "kernels/ellipsoid.hpp"
-#include "kernels/surface_gap.hpp"
-#include "kernels/van_der_waals.hpp"
+#include "kernels/laws/ellipsoid.hpp"
+#include "kernels/laws/surface_gap.hpp"
+#include "kernels/laws/van_der_waals.hpp"
 
 namespace fluidize {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Which placement a mode means for a shape: coaxial (symmetry axes along the line of centres)
 // or side by side with parallel axes.
@@ -89,7 +89,7 @@ SpheroidPairAtGap spheroid_pair_at_gap(double hamaker, double d_p, double alpha,
   const Vec3 semi = make_spheroid(d_p, alpha, 1.0).semi_axes;  // (r_e, r_e, r_p)
   const bool along = coaxial(alpha, mode);
   // Body z (the symmetry axis) turned onto x, the line of centres, or left along z.
-  const Quat q = along ? axis_angle({0, 1, 0}, 0.5 * kPi) : Quat{};
+  const Quat q = along ? axis_angle({0, 1, 0}, 0.5 * pi) : Quat{};
   const Vec3 r{(along ? 2 * semi.z : 2 * semi.x) + h, 0, 0};
   const EllipsoidFrame e = ellipsoid_frame(q, semi);
   const SurfaceGap g = minimum_surface_gap(r, e, e, Vec3{});
@@ -138,7 +138,7 @@ std::vector<ForceWeightRow> force_weight_table(const VdwFigureSettings& s) {
         r.h = s.h_min;
         r.eta_chi_sigma = p.eta_chi_sigma;
         r.force = p.force;
-        r.weight = s.density * kPi / 6 * d * d * d * s.gravity;
+        r.weight = s.density * pi / 6 * d * d * d * s.gravity;
         r.ratio = r.force / r.weight;
         rows.push_back(r);
       }

@@ -10,7 +10,7 @@ struct Quat {
 };
 
 // The Hamilton product of anything with members w, x, y, z: a Quat, or quaternions in SIMD
-// lanes (kernels/rotation_lanes.hpp), with the same operations.
+// lanes (kernels/laws/rotation_lanes.hpp), with the same operations.
 template <class Q>
 KOKKOS_INLINE_FUNCTION Q hamilton_product(const Q& a, const Q& b) {
   return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,

@@ -1,6 +1,7 @@
 #pragma once
 // A particle shape: body-frame semi-axes and density, with everything derived from them.
 // Particles carry only a shape index; mass, inertia and bounding radius come from here.
+#include "core/constants.hpp"
 #include "core/vec3.hpp"
 
 namespace fluidize {
@@ -22,7 +23,6 @@ KOKKOS_INLINE_FUNCTION bool is_sphere(const Shape& s) {
 }
 
 KOKKOS_INLINE_FUNCTION Shape make_ellipsoid(double a, double b, double c, double density) {
-  constexpr double pi = 3.14159265358979323846;
   Shape s;
   s.semi_axes = {a, b, c};
   s.density = density;

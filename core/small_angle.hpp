@@ -11,7 +11,7 @@ struct SinCos {
   double sin = 0, cos = 1;
 };
 
-// The Taylor polynomials for |x| < 0.1, for a double or a SIMD lane type (kernels/rotation_lanes.hpp
+// The Taylor polynomials for |x| < 0.1, for a double or a SIMD lane type (kernels/laws/rotation_lanes.hpp
 // uses them with the same bits). Horner in x^2 with the coefficients folded at compile time (a
 // division per term would cost more than libm).
 template <class T>

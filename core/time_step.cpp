@@ -1,3 +1,4 @@
+#include "core/constants.hpp"
 #include "core/time_step.hpp"
 
 #include <algorithm>
@@ -9,7 +10,7 @@ namespace fluidize {
 
 double rayleigh_time(double radius, double density, const Material& m) {
   const double shear_modulus = m.youngs_modulus / (2 * (1 + m.poisson_ratio));
-  return M_PI * radius * std::sqrt(density / shear_modulus) / (0.1631 * m.poisson_ratio + 0.8766);
+  return pi * radius * std::sqrt(density / shear_modulus) / (0.1631 * m.poisson_ratio + 0.8766);
 }
 
 double hertz_contact_time(double effective_mass, double effective_radius, double speed, const Material& m) {

@@ -2,7 +2,7 @@
 # the seed's material (Table 2) with its default Hamaker constant, poured from a loose cloud
 # (10 % solids) into a box 20 x 6 x 120 d_p, periodic in y, and left to settle. The seed's bed
 # is 60 d_p wide with 18,000 particles; 20 d_p keeps 2000 particles about 15 d_p deep, enough
-# for the porosity region clear of floor, walls and surface (kernels/packing_analysis.hpp).
+# for the porosity region clear of floor, walls and surface (kernels/analysis/packing_analysis.hpp).
 # scripts/cohesive-packings.sh runs the series. Keys and units: docs/case-file.md. All values SI.
 name: cohesive-packing-d100um
 seed: 1

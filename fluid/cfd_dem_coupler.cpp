@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "core/backends.hpp"
-#include "kernels/deterministic_sum.hpp"
+#include "kernels/parallel/deterministic_sum.hpp"
 
 namespace fluidize {
 

@@ -9,6 +9,7 @@
 //
 // The correlations are written through Re * C_d, which stays finite as Re -> 0: the forces reach
 // their Stokes-like limits smoothly and are exactly zero, never NaN, at zero slip.
+#include "core/constants.hpp"
 #include "core/vec3.hpp"
 #include "fluid/sphericity.hpp"
 
@@ -74,7 +75,6 @@ KOKKOS_INLINE_FUNCTION double di_felice_re_cd(double re) {
 // f = 0.125 C_d rho_f pi d_p^2 eps^2 |w| w eps^(-chi) with w the slip; since rho_f d_p eps |w| = Re mu_f
 // this is (pi/8) mu_f d_p eps^(1-chi) (Re C_d) w, which has no 1/Re left in it.
 KOKKOS_INLINE_FUNCTION Vec3 voidage_corrected_drag(const DragInput& in, double re, double re_cd) {
-  constexpr double pi = 3.14159265358979323846;
   const double chi = di_felice_exponent(re);
   return (0.125 * pi * in.mu_f * in.d_p * kx::pow(in.porosity, 1 - chi) * re_cd) * in.slip;
 }
@@ -109,7 +109,6 @@ KOKKOS_INLINE_FUNCTION Vec3 di_felice_sphere_drag(const DragInput& in) {
 // with Re = rho_f d_p eps |w| / mu_f as above (Gidaspow's eps Re_s). The switch at 0.8 is the
 // model's own discontinuity.
 KOKKOS_INLINE_FUNCTION Vec3 ergun_wen_yu_drag(const DragInput& in) {
-  constexpr double pi = 3.14159265358979323846;
   const double eps = in.porosity;
   const double d = in.d_p;
   const double volume = pi * d * d * d / 6;
@@ -136,7 +135,6 @@ KOKKOS_INLINE_FUNCTION Vec3 drag_force(DragLaw law, const DragInput& in) {
 // volume over eps (the gas carries (1 - s) grad p), orientations uniform in cos(beta) (16 points).
 inline double fixed_bed_pressure_gradient(DragLaw law, double r_e, double r_p, double eps, double U, double rho_f,
                                           double mu_f) {
-  constexpr double pi = 3.14159265358979323846;
   DragInput in;
   in.porosity = eps;
   in.d_p = 2 * kx::cbrt(r_e * r_e * r_p);

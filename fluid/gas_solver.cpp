@@ -5,7 +5,7 @@
 
 #include "core/backends.hpp"
 #include "fluid/gas_stencils.hpp"
-#include "kernels/deterministic_sum.hpp"
+#include "kernels/parallel/deterministic_sum.hpp"
 
 namespace fluidize {
 

@@ -9,8 +9,8 @@
 #include "core/quaternion.hpp"
 #include "fluid/drag_laws.hpp"
 #include "fluid/gas_stencils.hpp"
-#include "kernels/csr_sort.hpp"
-#include "kernels/deterministic_sum.hpp"
+#include "kernels/parallel/csr_sort.hpp"
+#include "kernels/parallel/deterministic_sum.hpp"
 
 namespace fluidize {
 

@@ -9,6 +9,7 @@
 // Only sqrt-based iterations are used (Carlson's R_C, the arithmetic-geometric mean), so the same
 // expressions hold for prolate, oblate and spherical particles without branches or 0/0 near
 // alpha = 1, and no inverse trigonometric function is needed on the device.
+#include "core/constants.hpp"
 #include "core/kokkos_compat.hpp"
 
 namespace fluidize {
@@ -37,7 +38,6 @@ KOKKOS_INLINE_FUNCTION double carlson_rc(double x, double y) {
 // P = (2 pi / M(a, b)) (a^2 - sum_n 2^(n-1) c_n^2), c_0^2 = a^2 - b^2, c_(n+1) = (a_n - b_n)/2.
 // Converges quadratically (5 steps for b/a = 0.25).
 KOKKOS_INLINE_FUNCTION double ellipse_perimeter(double a, double b) {
-  constexpr double pi = 3.14159265358979323846;
   double an = kx::fmax(a, b);
   double bn = kx::fmin(a, b);
   const double major2 = an * an;
@@ -57,7 +57,6 @@ KOKKOS_INLINE_FUNCTION double ellipse_perimeter(double a, double b) {
 // S = 2 pi r_e^2 (1 + alpha^2 R_C(1, alpha^2)) [m^2]; with R_C's closed forms this is the familiar
 // 2 pi r_e^2 + 2 pi r_e r_p asin(e)/e (prolate) and 2 pi r_e^2 + pi r_p^2 ln((1+e)/(1-e))/e (oblate).
 KOKKOS_INLINE_FUNCTION double spheroid_surface_area(double r_e, double r_p) {
-  constexpr double pi = 3.14159265358979323846;
   const double alpha2 = (r_p / r_e) * (r_p / r_e);
   return 2 * pi * r_e * r_e * (1 + alpha2 * carlson_rc(1.0, alpha2));
 }
@@ -73,7 +72,6 @@ KOKKOS_INLINE_FUNCTION double spheroid_sphericity(double r_e, double r_p) {
 // Area of the shadow on the plane normal to the flow [m^2]: pi r_e sqrt(r_e^2 cos^2 b + r_p^2 sin^2 b)
 // (MODEL.md 6), written as r_p^2 + (r_e^2 - r_p^2) cos^2 b so that a sphere gives pi r^2 exactly.
 KOKKOS_INLINE_FUNCTION double spheroid_projected_area(double r_e, double r_p, double cos_beta) {
-  constexpr double pi = 3.14159265358979323846;
   const double c2 = kx::fmin(cos_beta * cos_beta, 1.0);
   return pi * r_e * kx::sqrt(r_p * r_p + (r_e * r_e - r_p * r_p) * c2);
 }
@@ -103,7 +101,6 @@ KOKKOS_INLINE_FUNCTION double crosswise_sphericity(double r_e, double r_p, doubl
 // A_long the mean longitudinal projected area above. S/2 - A_long > 0 for every spheroid (a convex
 // body's shadow is at most half its surface, equal only for a flat disc seen face-on).
 KOKKOS_INLINE_FUNCTION double lengthwise_sphericity(double r_e, double r_p, double cos_beta) {
-  constexpr double pi = 3.14159265358979323846;
   const double alpha = r_p / r_e;
   const double equivalent_cross_section = pi * r_e * r_e * kx::cbrt(alpha * alpha);
   return equivalent_cross_section / (0.5 * spheroid_surface_area(r_e, r_p) -

@@ -5,15 +5,15 @@
 
 #include "core/backends.hpp"
 #include "core/quaternion.hpp"
-#include "kernels/contact_geometry.hpp"
-#include "kernels/deterministic_sum.hpp"
 #include "kernels/ellipsoid_pair_forces.hpp"
 #include "kernels/kick_and_drift.hpp"
-#include "kernels/ellipsoid.hpp"
+#include "kernels/laws/contact_geometry.hpp"
+#include "kernels/laws/ellipsoid.hpp"
+#include "kernels/laws/rigid_rotation.hpp"
+#include "kernels/laws/wall_contact.hpp"
+#include "kernels/parallel/deterministic_sum.hpp"
 #include "kernels/particle_order.hpp"
 #include "kernels/sphere_pair_forces.hpp"
-#include "kernels/rigid_rotation.hpp"
-#include "kernels/wall_contact.hpp"
 
 namespace fluidize {
 

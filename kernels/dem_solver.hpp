@@ -12,13 +12,13 @@
 #include "core/domain.hpp"
 #include "core/material.hpp"
 #include "core/particles.hpp"
-#include "kernels/contact_normal.hpp"
-#include "kernels/hertz_mindlin.hpp"
+#include "kernels/laws/contact_normal.hpp"
+#include "kernels/laws/hertz_mindlin.hpp"
+#include "kernels/laws/van_der_waals.hpp"
 #include "kernels/neighbor_list.hpp"
-#include "kernels/pair_record.hpp"
 #include "kernels/orientation_frames.hpp"
+#include "kernels/pair_record.hpp"
 #include "kernels/step_timers.hpp"
-#include "kernels/van_der_waals.hpp"
 
 namespace fluidize {
 

@@ -2,18 +2,18 @@
 // The pair kernel of spheroid systems (and of any system with cohesion): for each candidate
 // pair, screen -> contact geometry -> contact law (+ van der Waals) -> per-pair buffers.
 // On the host the geometry of the pairs that need a GP solve is found lanes::width at a time
-// (kernels/contact_geometry_lanes.hpp) over chunks of pairs; the lanes give the scalar solve's
+// (kernels/laws/contact_geometry_lanes.hpp) over chunks of pairs; the lanes give the scalar solve's
 // bits, so the two paths run the same trajectory.
 #include "core/domain.hpp"
 #include "core/lanes.hpp"
 #include "core/mat3.hpp"
-#include "kernels/contact_geometry.hpp"
-#include "kernels/contact_geometry_lanes.hpp"
-#include "kernels/contact_load_lanes.hpp"
-#include "kernels/contact_normal.hpp"
+#include "kernels/laws/contact_geometry.hpp"
+#include "kernels/laws/contact_geometry_lanes.hpp"
+#include "kernels/laws/contact_load_lanes.hpp"
+#include "kernels/laws/contact_normal.hpp"
+#include "kernels/laws/van_der_waals.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "kernels/pair_record.hpp"
-#include "kernels/van_der_waals.hpp"
 
 namespace fluidize {
 

@@ -3,12 +3,12 @@
 // rotation (a uniform turn for spheres, the free-body splitting otherwise), and the shape
 // frames and angular velocity the force evaluation reads. On the host, groups of lanes::width
 // particles of one kind (all spheres or none) run in SIMD lanes with the scalar bits
-// (kernels/rotation_lanes.hpp).
+// (kernels/laws/rotation_lanes.hpp).
 #include "core/domain.hpp"
 #include "core/particles.hpp"
+#include "kernels/laws/rigid_rotation.hpp"
+#include "kernels/laws/rotation_lanes.hpp"
 #include "kernels/orientation_frames.hpp"
-#include "kernels/rigid_rotation.hpp"
-#include "kernels/rotation_lanes.hpp"
 
 namespace fluidize {
 

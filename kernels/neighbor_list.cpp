@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "core/backends.hpp"
-#include "kernels/csr_sort.hpp"
-#include "kernels/separation_bound.hpp"
+#include "kernels/laws/separation_bound.hpp"
+#include "kernels/parallel/csr_sort.hpp"
 
 namespace fluidize {
 
@@ -102,10 +102,10 @@ struct PartnerSearch {
   }
 
   KOKKOS_INLINE_FUNCTION int partners(int i, int* out, int capacity) const {
-    const Vec3 pi = load3(position, i);
+    const Vec3 p_i = load3(position, i);
     const double ri = radius(i);
     int ix, iy, iz;
-    grid.cell_coords(pi, ix, iy, iz);
+    grid.cell_coords(p_i, ix, iy, iz);
     int cx[3], cy[3], cz[3];
     const int nx = CellGrid::adjacent(ix, grid.nx, false, cx);
     const int ny = CellGrid::adjacent(iy, grid.ny, grid.periodic_y, cy);
@@ -120,7 +120,7 @@ struct PartnerSearch {
             const int j = cell_particles(k);
             if (j <= i) break;
             const double cutoff = ri + radius(j) + skin;
-            const Vec3 r = box.displacement(pi, load3(position, j));
+            const Vec3 r = box.displacement(p_i, load3(position, j));
             const double r2 = norm2(r);
             if (r2 < cutoff * cutoff && (!prune || axis_gap_within_skin(i, j, r, r2))) {
               if (out != nullptr && count < capacity) out[count] = j;

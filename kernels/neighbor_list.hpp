@@ -153,7 +153,7 @@ class NeighborList {
   Kokkos::View<int*, memory_space> reverse_offsets;  // n + 1
   Kokkos::View<int*, memory_space> reverse_pair;     // pair indices
   // A list built with shapes: a lower bound of each pair's surface distance at the build
-  // (kernels/separation_bound.hpp; -infinity at r = 0), and per particle how far a point of its
+  // (kernels/laws/separation_bound.hpp; -infinity at r = 0), and per particle how far a point of its
   // surface can have moved since the build (|dx| + R 2 sin(theta/2), zero at the build, updated
   // by needs_rebuild). The bound less the two sweeps still bounds the distance: the pair kernel
   // skips the pairs it keeps apart. Both empty without shapes.

@@ -6,8 +6,8 @@
 
 #include "core/quaternion.hpp"
 #include "core/shape.hpp"
-#include "kernels/ellipsoid.hpp"
-#include "kernels/rigid_rotation.hpp"
+#include "kernels/laws/ellipsoid.hpp"
+#include "kernels/laws/rigid_rotation.hpp"
 
 namespace fluidize {
 

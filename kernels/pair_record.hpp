@@ -5,7 +5,7 @@
 
 #include "core/domain.hpp"
 #include "core/shape.hpp"
-#include "kernels/hertz_mindlin.hpp"
+#include "kernels/laws/hertz_mindlin.hpp"
 
 namespace fluidize {
 

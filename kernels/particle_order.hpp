@@ -8,8 +8,8 @@
 #include <string>
 
 #include "core/vec3.hpp"
-#include "kernels/csr_sort.hpp"
 #include "kernels/neighbor_list.hpp"
+#include "kernels/parallel/csr_sort.hpp"
 
 namespace fluidize {
 

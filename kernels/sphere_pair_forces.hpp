@@ -3,10 +3,10 @@
 // detect_sphere_contact written out, so that a pair carries no ContactGeometry (zero-filling it
 // was a tenth of the sphere step) and no van der Waals buffers, which stay at their zero
 // allocation. On the host the contact law runs lanes::width contacts at a time
-// (kernels/contact_load_lanes.hpp) over chunks of pairs, with the scalar law's bits.
+// (kernels/laws/contact_load_lanes.hpp) over chunks of pairs, with the scalar law's bits.
 #include "core/domain.hpp"
 #include "core/lanes.hpp"
-#include "kernels/contact_load_lanes.hpp"
+#include "kernels/laws/contact_load_lanes.hpp"
 #include "kernels/pair_record.hpp"
 
 namespace fluidize {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/constants.hpp"
 #include "core/quaternion.hpp"
 #include "fluid/cfd_dem_coupler.hpp"
 #include "fluid/drag_laws.hpp"
@@ -23,7 +24,6 @@ using fluidize::Vec3;
 using Dem = fluidize::DemSolver<TestExecSpace>;
 using Coupler = fluidize::CfdDemCoupler<TestExecSpace>;
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double rho_f = 1.205, mu_f = 1.8e-5, g = 9.81;
 
 // Force balance (m - rho_f V) g = |f_d(v)| solved by bisection with the same drag law.

@@ -1,4 +1,4 @@
-// Ellipsoid narrow phase (kernels/contact_geometry.hpp) against brute-force oracles, analytic
+// Ellipsoid narrow phase (kernels/laws/contact_geometry.hpp) against brute-force oracles, analytic
 // configurations (notes/contact-algorithms.md section 8) and invariances. The device functions run
 // in a parallel_for on TEST_EXECSPACE; oracles run on the host.
 #include <gtest/gtest.h>
@@ -11,12 +11,12 @@
 #include <vector>
 
 #include "core/shape.hpp"
-#include "kernels/contact_geometry.hpp"
-#include "kernels/contact_geometry_lanes.hpp"
-#include "kernels/contact_normal.hpp"
-#include "tests/oracles/oracle_conversions.hpp"
+#include "kernels/laws/contact_geometry.hpp"
+#include "kernels/laws/contact_geometry_lanes.hpp"
+#include "kernels/laws/contact_normal.hpp"
 #include "tests/device_map.hpp"
 #include "tests/geometry_fixtures.hpp"
+#include "tests/oracles/oracle_conversions.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {

@@ -9,8 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/time_step.hpp"
-#include "kernels/contact_geometry.hpp"
+#include "kernels/laws/contact_geometry.hpp"
 #include "tests/dem_test_setup.hpp"
 #include "tests/oracles/oracle_conversions.hpp"
 
@@ -409,7 +410,7 @@ TEST(DemPhysics, FloorCarriesTheWeightOfASphereAtRest) {
 
 namespace {
 
-double angle_deg(Vec3 a, Vec3 b) { return 180.0 / M_PI * std::atan2(norm(cross(a, b)), dot(a, b)); }
+double angle_deg(Vec3 a, Vec3 b) { return 180.0 / pi * std::atan2(norm(cross(a, b)), dot(a, b)); }
 
 // Force on the second of two particles at rest (no damping or friction acts): F_n n.
 Vec3 force_on_second(const DemParameters& p, const Shape& s, Vec3 r, Quat qi, Quat qj, ContactNormal mode) {

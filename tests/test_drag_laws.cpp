@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "fluid/drag_laws.hpp"
 #include "tests/test_harness.hpp"
 
@@ -20,7 +21,6 @@ namespace {
 using fluidize::DragInput;
 using fluidize::Vec3;
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double rho_air = 1.205;        // [kg/m^3]
 constexpr double mu_air = 1.8e-5;        // [Pa s]
 constexpr double rho_particle = 1349.5;  // [kg/m^3], seed Table 2

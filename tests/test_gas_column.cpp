@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "fluid/gas_solver.hpp"
 #include "tests/gas_test_setup.hpp"
 #include "tests/test_harness.hpp"
@@ -20,7 +21,6 @@ using Solver = fluidize::GasSolver<TestExecSpace>;
 using fluidize::testing::host_copy;
 using fluidize::testing::NoParticles;
 
-constexpr double pi = 3.14159265358979323846;
 
 GasParameters channel(int nx, int nz, double width, double height, double U) {
   return fluidize::testing::gas_column(nx, 1, nz, width, height, U);

@@ -9,9 +9,10 @@
 #include <random>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/quaternion.hpp"
-#include "kernels/contact_load_lanes.hpp"
-#include "kernels/hertz_mindlin.hpp"
+#include "kernels/laws/contact_load_lanes.hpp"
+#include "kernels/laws/hertz_mindlin.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {
@@ -21,7 +22,6 @@ using fluidize::HertzMindlin;
 using fluidize::Material;
 using fluidize::Vec3;
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double density = 1349.5;
 
 Material test_material(double normal_damping, double tangential_damping) {

@@ -11,10 +11,11 @@
 #include <utility>
 #include <vector>
 
-#include "kernels/contact_geometry.hpp"
-#include "kernels/ellipsoid.hpp"
+#include "core/constants.hpp"
+#include "kernels/laws/contact_geometry.hpp"
+#include "kernels/laws/ellipsoid.hpp"
+#include "kernels/laws/separation_bound.hpp"
 #include "kernels/neighbor_list.hpp"
-#include "kernels/separation_bound.hpp"
 #include "tests/oracles/oracle_conversions.hpp"
 #include "tests/test_harness.hpp"
 
@@ -25,7 +26,6 @@ using fluidize::Vec3;
 using List = fluidize::NeighborList<TestExecSpace>;
 using PairVector = std::vector<std::pair<int, int>>;
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Particles {
   std::vector<Vec3> position;
@@ -59,7 +59,7 @@ DeviceParticles to_device(const Particles& p) {
 Box dense_box(int n, double r_base, double ly, bool periodic) {
   const double a = 0.5, b = 1.75;
   const double mean_r3 = (std::pow(b, 4) - std::pow(a, 4)) / (4 * (b - a)) * std::pow(r_base, 3);
-  const double volume = n * (4.0 / 3.0) * kPi * mean_r3 / 0.6;
+  const double volume = n * (4.0 / 3.0) * pi * mean_r3 / 0.6;
   const double side = std::sqrt(volume / ly);
   Box box;
   box.lo = {-0.3 * side, -0.5 * ly, 0.0};  // hi.y - lo.y == ly exactly
@@ -529,7 +529,7 @@ TEST(NeighborList, PrunedPairsCannotTouchBeforeTheSkinCriterionFires) {
   EXPECT_EQ(touching, 0) << "of " << pruned << " pruned pairs, moved within the skin budget";
 }
 
-// The pair kernel skips by the list's gap bound (kernels/separation_bound.hpp). Against the
+// The pair kernel skips by the list's gap bound (kernels/laws/separation_bound.hpp). Against the
 // support-function oracle's exact distance (tests/oracles, dense sampling of directions): never
 // above it, never below the line-of-centres gap, exact for two spheres; and for separated pairs
 // near it, which is what makes the skip worth having.
@@ -673,7 +673,7 @@ TEST(NeighborList, BuildTimeOfTheSeedBed) {
   Box box;
   box.lo = {0, 0, 0};
   box.hi = {60 * d_p, 6 * d_p, 480 * d_p};
-  const double bed_height = n * (kPi / 6) * std::pow(d_p, 3) / 0.6 / (60 * 6 * d_p * d_p);
+  const double bed_height = n * (pi / 6) * std::pow(d_p, 3) / 0.6 / (60 * 6 * d_p * d_p);
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (const double spread : {0.0, 0.5}) {  // monodisperse, then radii within +-50 %

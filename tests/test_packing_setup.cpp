@@ -4,11 +4,12 @@
 
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "core/time_step.hpp"
-#include "kernels/contact_geometry.hpp"
-#include "kernels/ellipsoid.hpp"
-#include "kernels/packing_analysis.hpp"
-#include "kernels/particle_insertion.hpp"
+#include "kernels/analysis/packing_analysis.hpp"
+#include "kernels/laws/contact_geometry.hpp"
+#include "kernels/laws/ellipsoid.hpp"
+#include "kernels/setup/particle_insertion.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {
@@ -138,7 +139,7 @@ TEST(PackingAnalysis, SimpleCubicLatticePorosity) {
   const PackingMeasurement m = measure_packing(cubic_lattice(d, 16, 6, 24, Quat{}, 1.0));
   ASSERT_TRUE(m.valid) << m.note;
   // Jittered sampling: no aliasing against the lattice, well inside the (conservative) error bar.
-  EXPECT_NEAR(m.porosity, 1 - M_PI / 6, 0.005);
+  EXPECT_NEAR(m.porosity, 1 - pi / 6, 0.005);
   EXPECT_LT(m.porosity_standard_error, 0.02);
   EXPECT_NEAR(m.bed_height, 24 * d, 1.01 * d);
   EXPECT_DOUBLE_EQ(m.coordination_number, 6.0);
@@ -155,7 +156,7 @@ TEST(PackingAnalysis, OrderParametersOfAlignedBeds) {
   ASSERT_TRUE(up.valid) << up.note;
   EXPECT_NEAR(up.order_parameter, 1.0, 1e-12);
   EXPECT_NEAR(up.nematic_order, 1.0, 1e-12);
-  const Quat flat = axis_angle({0, 1, 0}, M_PI / 2);
+  const Quat flat = axis_angle({0, 1, 0}, pi / 2);
   const PackingMeasurement lying = measure_packing(cubic_lattice(1.6 * d, 12, 4, 20, flat, 0.5));
   ASSERT_TRUE(lying.valid) << lying.note;
   EXPECT_NEAR(lying.order_parameter, -0.5, 1e-12);
@@ -172,7 +173,7 @@ TEST(TimeStep, RayleighAndHertzTimesOfTheSeedMaterial) {
   Material m;  // E = 1e7, nu = 0.3
   const Shape s = make_spheroid(1e-3, 1.0, 1349.5);
   // t_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu)).
-  const double expected_tr = M_PI * 0.5e-3 * std::sqrt(1349.5 / (1e7 / 2.6)) / (0.1631 * 0.3 + 0.8766);
+  const double expected_tr = pi * 0.5e-3 * std::sqrt(1349.5 / (1e7 / 2.6)) / (0.1631 * 0.3 + 0.8766);
   const TimeStepBounds b = time_step_bounds({s}, m, 1.0);
   EXPECT_NEAR(b.rayleigh_time / expected_tr, 1.0, 1e-12);
   EXPECT_NEAR(b.max_dt, 0.5 * std::min(b.rayleigh_time, b.hertz_time / 5), 1e-18);

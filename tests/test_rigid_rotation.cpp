@@ -14,7 +14,7 @@
 #include "core/shape.hpp"
 #include "core/small_angle.hpp"
 #include "kernels/kick_and_drift.hpp"
-#include "kernels/rigid_rotation.hpp"
+#include "kernels/laws/rigid_rotation.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// Minimum surface separation of two ellipsoids (kernels/surface_gap.hpp) against an independent
+// Minimum surface separation of two ellipsoids (kernels/laws/surface_gap.hpp) against an independent
 // closest-point oracle (support-function search + Newton on the Lagrange conditions), a
 // finite-difference oracle of the gap profile's curvature, and the analytic configurations of
 // notes/contact-algorithms.md section 8. Device functions run in a parallel_for on TEST_EXECSPACE.
@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "core/shape.hpp"
-#include "kernels/surface_gap.hpp"
-#include "tests/oracles/oracle_conversions.hpp"
+#include "kernels/laws/surface_gap.hpp"
 #include "tests/device_map.hpp"
 #include "tests/geometry_fixtures.hpp"
+#include "tests/oracles/oracle_conversions.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// Van der Waals cohesion (kernels/van_der_waals.hpp): the sphere limits of MODEL.md 4 (seed eq. 8),
+// Van der Waals cohesion (kernels/laws/van_der_waals.hpp): the sphere limits of MODEL.md 4 (seed eq. 8),
 // the curvature factor in the analytic configurations of notes/contact-algorithms.md section 8,
 // third law and moment balance, torques against finite differences of an oracle gap, the two
 // cut-offs, the default h_max and the flat-wall form. Device functions run on TEST_EXECSPACE.
@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "core/shape.hpp"
-#include "kernels/van_der_waals.hpp"
-#include "tests/oracles/oracle_conversions.hpp"
+#include "kernels/laws/van_der_waals.hpp"
 #include "tests/device_map.hpp"
 #include "tests/geometry_fixtures.hpp"
+#include "tests/oracles/oracle_conversions.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {
@@ -447,7 +447,7 @@ TEST(VanDerWaals, VanishesContinuouslyAtCutoffAndWithoutHamaker) {
 
 // ---- (g) default h_max ----
 TEST(VanDerWaals, DefaultCutoffMeetsTheWeightFraction) {
-  const double rho = 1349.5, g = 9.81, pi = oracle::pi;
+  const double rho = 1349.5, g = 9.81;
   struct Case {
     double A, d_p, fraction;
   };

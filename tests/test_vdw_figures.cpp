@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/vdw_figures.hpp"
+#include "core/constants.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {
@@ -21,7 +22,6 @@ using fluidize::ForceWeightRow;
 using fluidize::PotentialRow;
 using fluidize::VdwFigureSettings;
 
-constexpr double kPi = 3.14159265358979323846;
 
 double relative(double got, double expected) { return std::abs(got - expected) / std::abs(expected); }
 
@@ -50,7 +50,7 @@ TEST(VdwFigures, ForceOverWeightIsSeedEq8ForSpheresAndTheAnalyticFactorsOtherwis
   int spheres = 0;
   for (const ForceWeightRow& r : rows) {
     const double R = 0.5 * r.d_p, h = r.h;
-    const double weight = s.density * kPi / 6 * r.d_p * r.d_p * r.d_p * s.gravity;
+    const double weight = s.density * pi / 6 * r.d_p * r.d_p * r.d_p * s.gravity;
     EXPECT_LT(relative(r.weight, weight), 1e-14);
     if (r.mode == "sphere") {
       ++spheres;

@@ -1,4 +1,4 @@
-// Ellipsoid against a flat wall (kernels/wall_contact.hpp): analytic sphere and spheroid cases on
+// Ellipsoid against a flat wall (kernels/laws/wall_contact.hpp): analytic sphere and spheroid cases on
 // walls along x, y and z, and tilted spheroids against a brute-force minimum over the surface.
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "core/shape.hpp"
-#include "kernels/wall_contact.hpp"
-#include "tests/oracles/oracle_conversions.hpp"
+#include "kernels/laws/wall_contact.hpp"
 #include "tests/device_map.hpp"
+#include "tests/oracles/oracle_conversions.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {

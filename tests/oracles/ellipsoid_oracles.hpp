@@ -16,12 +16,13 @@
 #include <utility>
 #include <vector>
 
+#include "core/constants.hpp"
+
 namespace fluidize::oracle {
 
 using Vec = Eigen::Vector3d;
 using Mat = Eigen::Matrix3d;
-
-constexpr double pi = 3.14159265358979323846;
+using fluidize::pi;
 
 struct Ellipsoid {
   Mat R;     // body -> space

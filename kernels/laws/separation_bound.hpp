@@ -9,7 +9,7 @@
 // the line of centres alone, 5 % with the second normal too (3.4 % by the exact distance, which
 // costs 7x as much).
 #include "core/mat3.hpp"
-#include "kernels/ellipsoid.hpp"
+#include "kernels/laws/ellipsoid.hpp"
 
 namespace fluidize {
 

@@ -1,5 +1,5 @@
 #pragma once
-// detect_contact (kernels/contact_geometry.hpp) for lanes::width pairs at once, in lock-step:
+// detect_contact (kernels/laws/contact_geometry.hpp) for lanes::width pairs at once, in lock-step:
 // every curve evaluation runs for all lanes in SIMD registers, and a lane whose root has
 // converged, or whose pair is proven apart, is masked out and keeps its values. A warm-started
 // pair of a dense bed takes the same path as its neighbours (one or two evaluations per root),
@@ -7,7 +7,7 @@
 // solve's order: the result is bitwise the scalar one (tested), and a run does not depend on
 // which pairs share a register. Host only (core/lanes.hpp).
 #include "core/lanes.hpp"
-#include "kernels/contact_geometry.hpp"
+#include "kernels/laws/contact_geometry.hpp"
 
 #if FLUIDIZE_HOST_LANES
 namespace fluidize {

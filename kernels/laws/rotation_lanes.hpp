@@ -1,6 +1,6 @@
 #pragma once
 // The rotation half of the integrator for lanes::width particles in SIMD lanes: quaternion
-// products, the small-angle sin/cos, the free rotation's splitting (kernels/rigid_rotation.hpp)
+// products, the small-angle sin/cos, the free rotation's splitting (kernels/laws/rigid_rotation.hpp)
 // and the shape frames and angular velocity (kernels/orientation_frames.hpp). Each function
 // performs its scalar twin's operations in the same order, so a lane gets the scalar bits.
 // The sin/cos polynomial holds below 0.1 rad; a lane beyond clears `small`, and the caller

@@ -14,9 +14,9 @@
 // tensor of principal radii of curvature of k at its support point, so the curvature of the gap
 // profile K = B_i^-1 + B_j^-1 comes for free at the solution.
 // Everything is relative to c_i in double precision: h/d ~ 2e-5 at h = 1 nm, d = 50 um.
-#include "kernels/contact_geometry.hpp"
-#include "kernels/curvature.hpp"
-#include "kernels/ellipsoid.hpp"
+#include "kernels/laws/contact_geometry.hpp"
+#include "kernels/laws/curvature.hpp"
+#include "kernels/laws/ellipsoid.hpp"
 
 namespace fluidize {
 

@@ -1,4 +1,4 @@
-#include "kernels/packing_analysis.hpp"
+#include "kernels/analysis/packing_analysis.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -6,8 +6,9 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "core/constants.hpp"
 #include "core/quaternion.hpp"
-#include "kernels/ellipsoid.hpp"
+#include "kernels/laws/ellipsoid.hpp"
 
 namespace fluidize {
 
@@ -147,7 +148,7 @@ PackingMeasurement measure_packing(const PackingInput& in) {
   const double phi = static_cast<double>(solid) / total;
   m.porosity = 1 - phi;
   // Lattice points are correlated over a particle; count one independent sample per particle volume.
-  const double independent = std::max(1.0, total * h * h * h / (M_PI / 6 * d_min * d_min * d_min));
+  const double independent = std::max(1.0, total * h * h * h / (pi / 6 * d_min * d_min * d_min));
   m.porosity_standard_error = std::sqrt(phi * (1 - phi) / independent);
 
   Eigen::Matrix3d order = Eigen::Matrix3d::Zero();

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "kernels/contact_geometry.hpp"
-#include "kernels/surface_gap.hpp"
-#include "kernels/wall_contact.hpp"
+#include "kernels/laws/contact_geometry.hpp"
+#include "kernels/laws/surface_gap.hpp"
+#include "kernels/laws/wall_contact.hpp"
 
 namespace fluidize {
 

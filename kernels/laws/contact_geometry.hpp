@@ -8,8 +8,8 @@
 // and bracketed in (0, 1): P_i = x(s_i), P_j = x(s_j), and the pair overlaps iff s_i < s_j.
 // The rational g's are solved directly; the sextic's coefficients span many decades at aspect
 // ratio 3.5 and carry extraneous roots.
-#include "kernels/curvature.hpp"
-#include "kernels/ellipsoid.hpp"
+#include "kernels/laws/curvature.hpp"
+#include "kernels/laws/ellipsoid.hpp"
 
 namespace fluidize {
 

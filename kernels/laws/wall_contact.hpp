@@ -1,8 +1,8 @@
 #pragma once
 // Contact of an ellipsoid with a flat wall: closed form through the support function, since
 // the deepest point is the surface point whose outward normal is the wall's inward normal reversed.
-#include "kernels/curvature.hpp"
-#include "kernels/ellipsoid.hpp"
+#include "kernels/laws/curvature.hpp"
+#include "kernels/laws/ellipsoid.hpp"
 
 namespace fluidize {
 

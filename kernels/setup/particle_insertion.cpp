@@ -1,4 +1,4 @@
-#include "kernels/particle_insertion.hpp"
+#include "kernels/setup/particle_insertion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,15 +7,16 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "kernels/contact_geometry.hpp"
-#include "kernels/ellipsoid.hpp"
-#include "kernels/wall_contact.hpp"
+#include "core/constants.hpp"
+#include "kernels/laws/contact_geometry.hpp"
+#include "kernels/laws/ellipsoid.hpp"
+#include "kernels/laws/wall_contact.hpp"
 
 namespace fluidize {
 
 Quat uniform_random_rotation(double u1, double u2, double u3) {
   const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  const double t1 = 2 * M_PI * u2, t2 = 2 * M_PI * u3;
+  const double t1 = 2 * pi * u2, t2 = 2 * pi * u3;
   return {b * std::cos(t2), a * std::sin(t1), a * std::cos(t1), b * std::sin(t2)};
 }
 
@@ -135,7 +136,7 @@ InsertionResult insert_particles(const InsertionRequest& req) {
       if (overlaps) continue;
       Vec3 v{};
       if (req.initial_speed > 0) {
-        const double cos_t = 2 * uniform(rng) - 1, phi = 2 * M_PI * uniform(rng);
+        const double cos_t = 2 * uniform(rng) - 1, phi = 2 * pi * uniform(rng);
         const double sin_t = std::sqrt(1 - cos_t * cos_t);
         v = req.initial_speed * Vec3{sin_t * std::cos(phi), sin_t * std::sin(phi), cos_t};
       }

@@ -9,9 +9,9 @@
 // bounds the true depth from above for every n and equals it at its minimiser, the true normal.
 // The GP normal is already within a few degrees of that minimiser, inside Newton's quadratic
 // basin, so a few Newton steps on the sphere from it (the common-normal iteration of
-// kernels/surface_gap.hpp) reach the minimum translation; each step is kept only if it lowers the
+// kernels/laws/surface_gap.hpp) reach the minimum translation; each step is kept only if it lowers the
 // depth, so the result is never worse than the GP normal's own separating-axis depth.
-#include "kernels/surface_gap.hpp"
+#include "kernels/laws/surface_gap.hpp"
 
 namespace fluidize {
 
