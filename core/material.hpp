@@ -1,5 +1,5 @@
 #pragma once
-// Contact material of the particles (walls share it, MODEL.md 3).
+// Contact material of the particles (walls share it, docs/model.md section 3).
 
 namespace fluidize {
 

@@ -35,7 +35,7 @@ KOKKOS_INLINE_FUNCTION Shape make_ellipsoid(double a, double b, double c, double
   return s;
 }
 
-// Spheroid of volume-equivalent diameter d_p and aspect ratio alpha = r_p / r_e (MODEL.md 1).
+// Spheroid of volume-equivalent diameter d_p and aspect ratio alpha = r_p / r_e (docs/model.md section 1).
 KOKKOS_INLINE_FUNCTION Shape make_spheroid(double d_p, double alpha, double density) {
   const double r_e = 0.5 * d_p / kx::cbrt(alpha);
   const double r_p = 0.5 * d_p * kx::cbrt(alpha * alpha);

@@ -1,8 +1,9 @@
-# A quick CFD-DEM run of the seed's protocol (MODEL.md 7-8): 1500 spheres of d_p = 1 mm poured
-# into a 30 x 6 x 60 d_p bed (periodic in y) and settled, then gas at U = 0.8 m/s, above the
-# minimum fluidization velocity (about 0.5 m/s with the Hoelzer-Sommerfeld law here). The
-# pressure drop across the bed then carries its buoyant weight (summary.json
-# gas.pressure_drop_over_bed_weight). About 4 minutes on 2 cores. Keys: docs/case-file.md.
+# A quick CFD-DEM run of the seed's protocol (docs/model.md sections 7-8): 1500 spheres of
+# d_p = 1 mm poured into a 30 x 6 x 60 d_p bed (periodic in y) and settled, then gas at
+# U = 0.8 m/s, above the minimum fluidization velocity (about 0.5 m/s with the
+# Hoelzer-Sommerfeld law here). The pressure drop across the bed then carries its buoyant
+# weight (summary.json gas.pressure_drop_over_bed_weight). About 4 minutes on 2 cores. Keys:
+# docs/case-file.md.
 name: quick-fluidized-bed
 seed: 3
 

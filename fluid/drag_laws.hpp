@@ -1,8 +1,8 @@
 #pragma once
-// Particle-fluid forces of MODEL.md 6 for one particle: drag laws and the pressure-gradient force.
+// Particle-fluid forces of docs/model.md section 6 for one particle: drag laws and the pressure-gradient force.
 // SI units: velocities [m/s], lengths [m], rho_f [kg/m^3], mu_f [Pa s], forces [N].
 //
-// All drag forces use the formulation of MODEL.md 5 (the seed's): the gas feels -grad p - F_pf with
+// All drag forces use the formulation of docs/model.md section 5 (the seed's): the gas feels -grad p - F_pf with
 // F_pf holding both drag and -V_p grad p, so a drag law here is the force beyond buoyancy in the
 // local pressure gradient. For a packed bed that means n f_d = eps (-dp/dx)_Ergun, and
 // n (f_d + f_gradp) = (-dp/dx)_Ergun (tests/test_drag_laws.cpp).
@@ -26,7 +26,7 @@ struct DragInput {
   Vec3 axis{0, 0, 1};   // unit symmetry axis in the space frame
 };
 
-// Re = rho_f d_p eps |u - v| / mu_f (MODEL.md 6: the interstitial slip times eps, i.e. superficial).
+// Re = rho_f d_p eps |u - v| / mu_f (docs/model.md section 6: the interstitial slip times eps, i.e. superficial).
 KOKKOS_INLINE_FUNCTION double particle_reynolds(const DragInput& in) {
   return in.rho_f * in.d_p * in.porosity * norm(in.slip) / in.mu_f;
 }
@@ -80,7 +80,7 @@ KOKKOS_INLINE_FUNCTION Vec3 voidage_corrected_drag(const DragInput& in, double r
 }
 
 // Hoelzer-Sommerfeld drag with the orientation-dependent phi_perp and phi_par of the current slip
-// direction and the Di Felice voidage correction (MODEL.md 6). Cost: one R_C and one AGM iteration
+// direction and the Di Felice voidage correction (docs/model.md section 6). Cost: one R_C and one AGM iteration
 // (a handful of square roots each) besides the pow/exp of the correlation.
 KOKKOS_INLINE_FUNCTION Vec3 hoelzer_sommerfeld_drag(const DragInput& in) {
   const double speed = norm(in.slip);

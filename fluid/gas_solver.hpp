@@ -1,5 +1,5 @@
 #pragma once
-// The locally averaged gas equations (MODEL.md 5, seed eq. 3-4) on the staggered grid, in the same
+// The locally averaged gas equations (docs/model.md section 5, seed eq. 3-4) on the staggered grid, in the same
 // execution space as the particles:
 //   d(eps)/dt + div(eps u) = 0
 //   d(rho eps u)/dt + div(rho eps u u) = -(1 - s) grad p - (B u - S) + eps div(mu_e grad u) + rho eps g

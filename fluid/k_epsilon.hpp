@@ -5,7 +5,7 @@
 //   d(eps e)/dt + div(eps u e) = div(eps (nu + nu_t/sigma_e) grad e) + eps e/k (C1 P/rho - C2 e)
 //   mu_t = rho C_mu k^2 / e,   P = mu_t 2 S:S
 // with eps the porosity, e the dissipation rate and S the strain rate of the gas's interstitial
-// velocity. It gives the gas solver an effective viscosity mu + mu_t (MODEL.md 5).
+// velocity. It gives the gas solver an effective viscosity mu + mu_t (docs/model.md section 5).
 //
 // Discretisation: conservative first-order upwind advection with the same continuity fluxes eps u
 // the gas solver balances, explicit diffusion, sinks implicit (k and e stay positive). Boundaries:

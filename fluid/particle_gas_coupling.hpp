@@ -1,5 +1,5 @@
 #pragma once
-// Particles <-> gas (MODEL.md 5-7). Each particle's volume is split among the gas cells it
+// Particles <-> gas (docs/model.md section 5-7). Each particle's volume is split among the gas cells it
 // overlaps by a fixed set of sample points spread uniformly through the ellipsoid (its current
 // position and orientation; periodic images wrapped), giving per particle the fractions f_ic of
 // its volume in the (at most 2 x 2 x 2) cells around it. These same fractions are used both ways:

@@ -1,5 +1,5 @@
 #pragma once
-// Shape factors of a spheroid for the Hoelzer-Sommerfeld drag law (MODEL.md 6).
+// Shape factors of a spheroid for the Hoelzer-Sommerfeld drag law (docs/model.md section 6).
 //
 // The spheroid has semi-axes (r_e, r_e, r_p) [m] and aspect ratio alpha = r_p / r_e; the flow
 // direction makes the angle beta with its symmetry axis, passed as cos_beta (its sign does not
@@ -70,7 +70,7 @@ KOKKOS_INLINE_FUNCTION double spheroid_sphericity(double r_e, double r_p) {
 }
 
 // Area of the shadow on the plane normal to the flow [m^2]: pi r_e sqrt(r_e^2 cos^2 b + r_p^2 sin^2 b)
-// (MODEL.md 6), written as r_p^2 + (r_e^2 - r_p^2) cos^2 b so that a sphere gives pi r^2 exactly.
+// (docs/model.md section 6), written as r_p^2 + (r_e^2 - r_p^2) cos^2 b so that a sphere gives pi r^2 exactly.
 KOKKOS_INLINE_FUNCTION double spheroid_projected_area(double r_e, double r_p, double cos_beta) {
   const double c2 = kx::fmin(cos_beta * cos_beta, 1.0);
   return pi * r_e * kx::sqrt(r_p * r_p + (r_e * r_e - r_p * r_p) * c2);

@@ -82,7 +82,7 @@ struct CohesionConfig {
   bool walls = true;             // walls attract the particles too
 };
 
-// The gas phase and its coupling (MODEL.md 5-7). Absent: a DEM-only run.
+// The gas phase and its coupling (docs/model.md section 5-7). Absent: a DEM-only run.
 struct GasConfig {
   bool enabled = false;             // true when the case has a gas section
   double density = 1.205;           // rho_f [kg/m^3] (air)

@@ -52,7 +52,7 @@ mpirun=$(command -v mpirun || true)
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
 mpi=("$mpirun" --allow-run-as-root --oversubscribe)
 
-# --- The bed and material of apps/command_bench.cpp (MODEL.md 3, Table 2 of the seed).
+# --- The bed and material of apps/command_bench.cpp (docs/model.md section 3, Table 2 of the seed).
 d=1e-3 rho=1349.5 E=1e7 nu=0.3 mu_s=0.3 c_n=0.3
 # One awk for all the arithmetic, so the numbers are the ones the comments derive.
 read -r width thick height ins_lo ins_hi dt_fluidize restitution crf skin settle_steps < <(

@@ -1,5 +1,5 @@
 // Ellipsoid narrow phase (kernels/laws/contact_geometry.hpp) against brute-force oracles, analytic
-// configurations (notes/contact-algorithms.md section 8) and invariances. The device functions run
+// configurations (docs/contact-algorithms.md section 8) and invariances. The device functions run
 // in a parallel_for on TEST_EXECSPACE; oracles run on the host.
 #include <gtest/gtest.h>
 

@@ -135,7 +135,7 @@ TEST(DemCohesion, LaunchedSphereStaysOnTheFloorOnlyWithWallCohesion) {
 
 // Host oracle for one particle near one flat wall: the support point towards the wall, the gap,
 // and the Gaussian radius of curvature there from the body-frame formula
-// K_G = 1/[a^2 b^2 c^2 (x^2/a^4 + y^2/b^4 + z^2/c^4)^2] (notes/contact-algorithms.md section 5).
+// K_G = 1/[a^2 b^2 c^2 (x^2/a^4 + y^2/b^4 + z^2/c^4)^2] (docs/contact-algorithms.md section 5).
 struct WallExpectation {
   Vec3 force, torque;
 };

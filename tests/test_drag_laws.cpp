@@ -1,4 +1,4 @@
-// The particle-fluid force laws of MODEL.md 6 against theory and brute-force oracles: spheroid
+// The particle-fluid force laws of docs/model.md section 6 against theory and brute-force oracles: spheroid
 // shape factors against surface quadrature and silhouette sampling, the Hoelzer-Sommerfeld sphere
 // curve against the standard drag curve and Stokes, terminal velocities of falling particles, the
 // Di Felice voidage exponent, Ergun's packed-bed pressure drop, and the invariants of every law.
@@ -18,6 +18,8 @@
 
 namespace {
 
+using fluidize::pi;
+
 using fluidize::DragInput;
 using fluidize::Vec3;
 
@@ -28,7 +30,7 @@ constexpr double gravity = 9.81;         // [m/s^2]
 
 double relative_error(double value, double reference) { return std::abs(value / reference - 1); }
 
-// Spheroid of volume-equivalent diameter d and aspect ratio alpha (MODEL.md 1).
+// Spheroid of volume-equivalent diameter d and aspect ratio alpha (docs/model.md section 1).
 struct Spheroid {
   double r_e, r_p;
 };
@@ -541,7 +543,7 @@ TEST(DragForce, VoidageExponentIsTwoMinusChiAtFixedRe) {
 // ---------------------------------------------------------------------------------------------
 // Gidaspow: in a packed bed the drag of the particles in a unit volume is eps times Ergun's
 // pressure gradient, and drag plus the pressure-gradient force (-V_p grad p, grad p from Ergun)
-// is the whole of it: the seed's formulation (MODEL.md 5), see drag_laws.hpp.
+// is the whole of it: the seed's formulation (docs/model.md section 5), see drag_laws.hpp.
 
 TEST(ErgunWenYu, PackedBedReproducesErgunPressureGradient) {
   const Frame f = generic_frame();

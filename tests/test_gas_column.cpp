@@ -15,6 +15,8 @@
 
 namespace {
 
+using fluidize::pi;
+
 using fluidize::GasGrid;
 using fluidize::GasParameters;
 using Solver = fluidize::GasSolver<TestExecSpace>;

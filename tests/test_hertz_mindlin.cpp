@@ -17,6 +17,8 @@
 
 namespace {
 
+using fluidize::pi;
+
 using fluidize::ContactResponse;
 using fluidize::HertzMindlin;
 using fluidize::Material;
@@ -35,7 +37,7 @@ Material test_material(double normal_damping, double tangential_damping) {
   return m;
 }
 
-// MODEL.md 3, written out here independently of the law's members.
+// docs/model.md section 3, written out here independently of the law's members.
 double e_star(const Material& m) { return m.youngs_modulus / (2 * (1 - m.poisson_ratio * m.poisson_ratio)); }
 double hertz_force(const Material& m, double radius, double overlap) {
   return 4.0 / 3.0 * e_star(m) * std::sqrt(radius) * std::pow(overlap, 1.5);

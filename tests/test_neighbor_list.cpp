@@ -21,6 +21,8 @@
 
 namespace {
 
+using fluidize::pi;
+
 using fluidize::Box;
 using fluidize::Vec3;
 using List = fluidize::NeighborList<TestExecSpace>;

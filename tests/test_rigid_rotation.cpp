@@ -85,7 +85,7 @@ std::vector<TopResult> run_tops(const std::vector<TopCase>& cases) {
   return std::vector<TopResult>(results_host.data(), results_host.data() + count);
 }
 
-// Host reference: Euler's equations for w_body and dq/dt = q (0, w_body) / 2 (MODEL.md 2), RK4.
+// Host reference: Euler's equations for w_body and dq/dt = q (0, w_body) / 2 (docs/model.md section 2), RK4.
 struct EulerState {
   Quat q;
   Vec3 w;

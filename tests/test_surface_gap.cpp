@@ -1,7 +1,7 @@
 // Minimum surface separation of two ellipsoids (kernels/laws/surface_gap.hpp) against an independent
 // closest-point oracle (support-function search + Newton on the Lagrange conditions), a
 // finite-difference oracle of the gap profile's curvature, and the analytic configurations of
-// notes/contact-algorithms.md section 8. Device functions run in a parallel_for on TEST_EXECSPACE.
+// docs/contact-algorithms.md section 8. Device functions run in a parallel_for on TEST_EXECSPACE.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -256,7 +256,7 @@ TEST(SurfaceGap, AnalyticConfigurations) {
     worst_gap = std::max(worst_gap, std::abs(got[k].gap - e.gap) / e.gap);
     worst_curv = std::max(worst_curv, std::abs(got[k].curvature_factor - e.curvature_factor) / e.curvature_factor);
   }
-  // The values the notes quote for a = 1, c = 2.
+  // The values docs/contact-algorithms.md quotes for a = 1, c = 2.
   EXPECT_NEAR(got[4].curvature_factor / L, 1.6, 1e-12);
   EXPECT_NEAR(got[5].curvature_factor / L, 0.7698, 5e-5);
   std::printf("[ analytic ] spheres, end to end, side by side, crossed, T along x/y/z: worst rel. gap %.2e, "

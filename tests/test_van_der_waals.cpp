@@ -1,5 +1,5 @@
-// Van der Waals cohesion (kernels/laws/van_der_waals.hpp): the sphere limits of MODEL.md 4 (seed eq. 8),
-// the curvature factor in the analytic configurations of notes/contact-algorithms.md section 8,
+// Van der Waals cohesion (kernels/laws/van_der_waals.hpp): the sphere limits of docs/model.md section 4 (seed eq. 8),
+// the curvature factor in the analytic configurations of docs/contact-algorithms.md section 8,
 // third law and moment balance, torques against finite differences of an oracle gap, the two
 // cut-offs, the default h_max and the flat-wall form. Device functions run on TEST_EXECSPACE.
 #include <gtest/gtest.h>
@@ -456,7 +456,7 @@ TEST(VanDerWaals, DefaultCutoffMeetsTheWeightFraction) {
   std::vector<LawInput> in;
   std::vector<double> target;
   for (const Case& c : cases) {
-    const double R = c.d_p / 2, weight = rho * 4.0 / 3.0 * pi * R * R * R * g;
+    const double R = c.d_p / 2, weight = rho * 4.0 / 3.0 * oracle::pi * R * R * R * g;
     const double h = fluidize::default_vdw_cutoff(c.A, R, weight, c.fraction, 1e-9);
     EXPECT_GT(h, 1e-9);
     in.push_back({{c.A, 1e-9, 1.0}, h, R, {R, R, R}, {R, R, R}});
@@ -471,7 +471,7 @@ TEST(VanDerWaals, DefaultCutoffMeetsTheWeightFraction) {
     worst = std::max(worst, e);
   }
   // Force below the fraction already at contact: h_min (no range); and no Hamaker constant.
-  const double R = 5e-3, weight = rho * 4.0 / 3.0 * pi * R * R * R * g;
+  const double R = 5e-3, weight = rho * 4.0 / 3.0 * oracle::pi * R * R * R * g;
   EXPECT_EQ(fluidize::default_vdw_cutoff(2.1e-21, R, weight, 0.01, 1e-9), 1e-9);
   EXPECT_EQ(fluidize::default_vdw_cutoff(0.0, 25e-6, 1e-9, 0.01, 1e-9), 1e-9);
   EXPECT_THROW(fluidize::default_vdw_cutoff(2.1e-21, -1.0, 1e-9, 0.01, 1e-9), std::invalid_argument);

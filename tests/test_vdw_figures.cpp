@@ -1,6 +1,6 @@
 // The tables behind `fluidize vdw` (apps/vdw_figures.hpp), against closed forms: the sphere limit
 // of seed eq. 8 and its potential integrated by partial fractions; the curvature factors of the
-// coaxial and the side-by-side placements (notes/contact-algorithms.md section 8, rows 2 and 3);
+// coaxial and the side-by-side placements (docs/contact-algorithms.md section 8, rows 2 and 3);
 // force over weight falling as 1/d_p^2; the ordering of the contact modes.
 #include <gtest/gtest.h>
 
@@ -16,6 +16,8 @@
 #include "tests/test_harness.hpp"
 
 namespace {
+
+using fluidize::pi;
 
 using fluidize::ContactMode;
 using fluidize::ForceWeightRow;

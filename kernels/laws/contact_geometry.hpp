@@ -1,7 +1,7 @@
 #pragma once
 // Narrow phase for an ellipsoid pair: the geometric-potential (GP) deepest points of Lin & Ng
 // (1995) and Dziugys & Peters (2001), found as the two roots of F_i and F_j along the
-// s-parametrised curve of notes/contact-algorithms.md section 2:
+// s-parametrised curve of docs/contact-algorithms.md section 2:
 //   x(s) = argmin [s F_i + (1 - s) F_j] = (1 - s) M(s)^-1 A_j r,  M(s) = s A_i + (1 - s) A_j,
 // in coordinates relative to c_i (so c_j = r). g_i(s) = F_i(x(s)) falls monotonically from
 // F_i(c_j) > 0 to -1 and g_j(s) = F_j(x(s)) rises from -1 to F_j(c_i) > 0, so each root is unique

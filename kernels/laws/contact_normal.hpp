@@ -1,6 +1,6 @@
 #pragma once
 // Optional correction of the geometric-potential (GP) contact normal and overlap towards the exact
-// minimum translation (notes/contact-algorithms.md sections 3c and 3e).
+// minimum translation (docs/contact-algorithms.md sections 3c and 3e).
 //
 // The GP normal normalize(n_i(P_i) - n_j(P_j)) and depth (P_i - P_j).n drift from the true
 // penetration normal and depth as overlap and asphericity grow: 3 deg and 3 % at 1.5-2 % of d_p for
@@ -17,7 +17,7 @@ namespace fluidize {
 
 // How the contact normal and overlap of an ellipsoid pair are defined.
 enum class ContactNormal : int {
-  geometric_potential = 0,  // the notes' GP normal and depth from the two deepest points
+  geometric_potential = 0,  // the GP normal (docs/contact-algorithms.md) and depth from the two deepest points
   minimum_translation = 1,  // GP, then Newton on the separating-axis depth: the true penetration
 };
 

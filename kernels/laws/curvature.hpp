@@ -1,6 +1,6 @@
 #pragma once
 // Surface curvature of ellipsoids at a contact and the Hertz effective radius
-// (notes/contact-algorithms.md section 5, tensor form: no eigen-solve).
+// (docs/contact-algorithms.md section 5, tensor form: no eigen-solve).
 #include "core/mat3.hpp"
 
 namespace fluidize {

@@ -1,6 +1,6 @@
 #pragma once
 // Space-frame shape matrices of an ellipsoid and the few surface queries built on them
-// (notes/contact-algorithms.md section 1). Points are relative to the ellipsoid's centre.
+// (docs/contact-algorithms.md section 1). Points are relative to the ellipsoid's centre.
 #include "core/quaternion.hpp"
 
 namespace fluidize {

@@ -1,5 +1,5 @@
 #pragma once
-// Hertz-Mindlin contact law of MODEL.md 3 for one contact: Hertz normal spring with
+// Hertz-Mindlin contact law of docs/model.md section 3 for one contact: Hertz normal spring with
 // overlap-dependent damping, Mindlin-Deresiewicz tangential spring with a Coulomb limit, and a
 // constant rolling-resistance torque. No loops, no state: the caller keeps the tangential history.
 //
@@ -60,7 +60,7 @@ struct HertzMindlin {
     out.normal_force = f_n;
 
     // Tangential: the Mindlin stick range and the Coulomb limit scale with the elastic |f_cn|, as in
-    // MODEL.md 3, not with the damped normal force. The stored spring is turned into the current
+    // docs/model.md section 3, not with the damped normal force. The stored spring is turned into the current
     // tangent plane with its length kept, then stretched by this step's slip of j relative to i.
     const Vec3 v_t = v_rel - v_n * n;
     Vec3 delta_t = in_tangent_plane(history, n) + dt * v_t;

@@ -1,6 +1,6 @@
 #pragma once
 // Torque-free rotation of a rigid body over one step, for the velocity-Verlet scheme on the
-// space-frame angular momentum L (notes/contact-algorithms.md 7; Dullweber, Leimkuhler &
+// space-frame angular momentum L (docs/contact-algorithms.md 7; Dullweber, Leimkuhler &
 // McLachlan, J. Chem. Phys. 107 (1997) 5840; NO_SQUISH, Miller et al., J. Chem. Phys. 116 (2002) 8649).
 // The integrator does: L += dt/2 T; q = rotate_free(q, L, I, dt); L += dt/2 T_new.
 //

@@ -1,6 +1,6 @@
 #pragma once
 // Minimum surface separation of two ellipsoids by the normal-parametrised common-normal Newton of
-// notes/contact-algorithms.md section 3c. The unknown is the unit normal n; the support points
+// docs/contact-algorithms.md section 3c. The unknown is the unit normal n; the support points
 //   x_i(n) = Q_i n / h_i(n),   x_j(n) = r - Q_j n / h_j(n),   h_k(n) = sqrt(n^T Q_k n),
 // (relative to c_i, r = c_j - c_i) touch the two tangent planes normal to n, and
 //   phi(n) = n.r - h_i(n) - h_j(n)

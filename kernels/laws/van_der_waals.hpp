@@ -1,6 +1,6 @@
 #pragma once
 // Van der Waals cohesion between two ellipsoids and between an ellipsoid and a flat wall
-// (MODEL.md 4, seed eq. 5-8; notes/contact-algorithms.md sections 4-6):
+// (docs/model.md section 4, seed eq. 5-8; docs/contact-algorithms.md sections 4-6):
 //   |f| = (A_H / 12) (eta chi sigma / h^2) Pi(h),   eta chi sigma = 2 / sqrt(det K) = 2 R*,
 //   Pi(h) = prod over both particles and their three semi-axes a of a / (a + h/2),
 // along the common normal through the closest points, attractive. For equal spheres this is the

@@ -1,5 +1,5 @@
 #pragma once
-// Host-only brute-force references for the ellipsoid contact tests (notes/contact-algorithms.md
+// Host-only brute-force references for the ellipsoid contact tests (docs/contact-algorithms.md
 // section 3e). They share no code with kernels/: shapes are rebuilt with Eigen's quaternion,
 // global minima come from dense sampling, and only then a local refinement adds the digits.
 // Host-only: without CUDA annotations nvcc has no __host__ __device__ defaults of Eigen to warn about.
