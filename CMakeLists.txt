@@ -26,6 +26,7 @@ include(CTest)
 add_subdirectory(core)
 add_subdirectory(kernels)
 add_subdirectory(fluid)
+add_subdirectory(coupling)
 add_subdirectory(io)
 add_subdirectory(apps)
 

@@ -6,7 +6,7 @@
 
 #include "core/particles.hpp"
 #include "core/time_step.hpp"
-#include "fluid/cfd_dem_coupler.hpp"
+#include "coupling/cfd_dem_coupler.hpp"
 #include "io/case_config.hpp"
 #include "kernels/dem_solver.hpp"
 #include "kernels/setup/particle_insertion.hpp"

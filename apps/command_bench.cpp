@@ -14,6 +14,7 @@
 #include "apps/commands.hpp"
 #include "apps/dem_checkpoint.hpp"
 #include "core/constants.hpp"
+#include "coupling/coupled_step.hpp"
 #include "io/checkpoint.hpp"
 
 namespace fluidize::cli {
@@ -104,19 +105,14 @@ int run_bench(const BenchOptions& o) {
       // Coupled steps on the settled bed: the gas comes on, a warm-up of a few gas steps, then
       // the measured steps with the time split between the DEM and the gas with its coupling.
       CfdDemCoupler<Space> coupler(*pc.coupling, solver);
-      coupler.start();
+      CoupledStep<Space> step(solver, &coupler);
+      step.start_gas();
       const int k = o.dem_steps_per_gas_step;
-      for (int s = 1; s <= 5 * k; ++s) {
-        solver.step();
-        if (coupler.due(s)) coupler.couple();
-      }
+      for (int s = 0; s < 5 * k; ++s) step.advance();
       const double gas_before = coupler.gas_seconds();
       Kokkos::fence();
       Kokkos::Timer timer;
-      for (int s = 5 * k + 1; s <= 5 * k + o.steps; ++s) {
-        solver.step();
-        if (coupler.due(s)) coupler.couple();
-      }
+      for (int s = 0; s < o.steps; ++s) step.advance();
       Kokkos::fence();
       const double wall = timer.seconds();
       const double gas_share = (coupler.gas_seconds() - gas_before) / wall;

@@ -94,6 +94,11 @@ DemHostState from_checkpoint(const Checkpoint& c) {
   return s;
 }
 
+std::vector<int> host_coordination(const DemSolver<Kokkos::DefaultExecutionSpace>& solver) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.coordination());
+  return {h.data(), h.data() + h.extent(0)};
+}
+
 ParticleSnapshot make_snapshot(const DemHostState& s, const std::vector<Shape>& shapes,
                                const std::vector<int>& coordination) {
   ParticleSnapshot snap;

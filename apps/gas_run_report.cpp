@@ -2,78 +2,11 @@
 
 #include <Kokkos_Core.hpp>
 #include <cmath>
-#include <sstream>
 
 #include "core/backends.hpp"
 #include "fluid/sphericity.hpp"
 
 namespace fluidize {
-
-namespace {
-
-const std::vector<std::string> dem_columns = {
-    "time",           "step",           "kinetic_energy", "kinetic_energy_per_weight", "max_speed",
-    "contacts",       "wall_contacts",  "mean_coordination", "max_overlap_ratio",       "outside_domain",
-    "pair_list_builds", "iteration_cap_hits", "deep_overlaps", "cohesive_pairs", "floor_force_z",
-    "wall_force_z",   "momentum_z"};
-
-// With a gas section: the latest gas step's measurements (zeros before the gas starts).
-const std::vector<std::string> gas_columns = {
-    "gas_active",     "superficial_velocity", "pressure_drop", "pressure_drop_dynamic", "gas_force_z",
-    "drag_force_z",   "bed_height",           "bed_porosity",  "continuity_residual",   "pressure_iterations",
-    "max_cfl",        "momentum_imbalance"};
-
-// With gas.turbulence: k_epsilon, after the gas columns.
-const std::vector<std::string> turbulence_columns = {"max_turbulent_viscosity_ratio", "turbulence_limited_cells"};
-
-std::vector<double> gas_values(double U, const CouplingMeasurement& m) {
-  return {1.0,
-          U,
-          m.pressure_drop,
-          m.pressure_drop_dynamic,
-          m.gas_force_z,
-          m.drag_force_z,
-          m.bed_height,
-          m.bed_porosity,
-          m.step.continuity_residual,
-          double(m.step.cg_iterations),
-          m.step.max_cfl,
-          m.momentum_imbalance};
-}
-
-}  // namespace
-
-std::vector<std::string> timeseries_columns(bool gas, bool turbulent) {
-  std::vector<std::string> c = dem_columns;
-  if (gas) c.insert(c.end(), gas_columns.begin(), gas_columns.end());
-  if (gas && turbulent) c.insert(c.end(), turbulence_columns.begin(), turbulence_columns.end());
-  return c;
-}
-
-std::vector<double> gas_row(bool active, bool turbulent, double U, const CouplingMeasurement& m) {
-  std::vector<double> row = active ? gas_values(U, m) : std::vector<double>(gas_columns.size(), 0.0);
-  if (turbulent) {
-    row.push_back(active ? m.step.turbulence.max_viscosity_ratio : 0.0);
-    row.push_back(active ? double(m.step.turbulence.limited_cells) : 0.0);
-  }
-  return row;
-}
-
-std::string gas_guard_failure(const CouplingMeasurement& m) {
-  std::ostringstream os;
-  if (!std::isfinite(m.pressure_drop) || !std::isfinite(m.gas_force_z))
-    os << "the gas state became non-finite";
-  else if (!m.step.cg_converged)
-    os << "the pressure solve did not converge (relative residual " << m.step.cg_relative_residual << " after "
-       << m.step.cg_iterations << " iterations; gas.pressure_tolerance)";
-  else if (!(m.step.max_cfl <= 1))
-    os << "the gas CFL number reached " << m.step.max_cfl << " (> 1)";
-  else
-    return "";
-  os << ". Likely cause: the gas step is too long for the flow (lower gas.dem_steps_per_gas_step) or the "
-        "superficial velocity blows the bed out of the domain.";
-  return os.str();
-}
 
 double ergun_pressure_drop(double U, double eps, double H, double d, double density, double viscosity) {
   const double solid = 1 - eps, e3 = eps * eps * eps;

@@ -1,6 +1,5 @@
 #pragma once
-// What a coupled run reports about its gas phase: the timeseries.csv columns, the gas guard and
-// the `gas` object of summary.json. The DEM columns come first in every row.
+// What a coupled run reports about its gas phase in summary.json.
 #include <string>
 #include <vector>
 
@@ -10,18 +9,6 @@
 #include "io/json_writer.hpp"
 
 namespace fluidize {
-
-// The columns of timeseries.csv: the DEM's, then with gas the gas step's, then with k-epsilon
-// the turbulence's.
-std::vector<std::string> timeseries_columns(bool gas, bool turbulent);
-
-// The gas (and turbulence) columns of a row: the last gas step's measurements, zeros before the
-// gas starts.
-std::vector<double> gas_row(bool active, bool turbulent, double superficial_velocity, const CouplingMeasurement& m);
-
-// Why the gas step stops the run (a pressure solve that did not converge, CFL > 1, a non-finite
-// state), naming the likely cause and the key to change; empty when the step is fine.
-std::string gas_guard_failure(const CouplingMeasurement& m);
 
 // The `gas` object of summary.json: settings, the last gas step, and the dynamic pressure drop
 // averaged over the second half of the gas phase against the bed's buoyant weight per area; with

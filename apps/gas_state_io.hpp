@@ -3,7 +3,7 @@
 // the cell-centred gas fields for the particle snapshot files.
 #include <vector>
 
-#include "fluid/cfd_dem_coupler.hpp"
+#include "coupling/cfd_dem_coupler.hpp"
 #include "io/checkpoint.hpp"
 #include "io/particle_snapshot.hpp"
 

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -13,17 +12,16 @@
 
 #include "apps/case_setup.hpp"
 #include "apps/dem_checkpoint.hpp"
-#include "apps/gas_run_report.hpp"
 #include "apps/gas_state_io.hpp"
 #include "apps/gas_sweep.hpp"
 #include "apps/progress_line.hpp"
-#include "core/runtime_info.hpp"
+#include "apps/run_guards.hpp"
+#include "apps/run_outputs.hpp"
+#include "apps/run_summary.hpp"
+#include "apps/settle_criterion.hpp"
+#include "coupling/coupled_step.hpp"
 #include "io/case_file.hpp"
 #include "io/file_hash.hpp"
-#include "io/json_writer.hpp"
-#include "io/particle_snapshot.hpp"
-#include "io/timeseries.hpp"
-#include "kernels/analysis/packing_analysis.hpp"
 
 namespace fluidize {
 
@@ -36,51 +34,282 @@ using Space = Kokkos::DefaultExecutionSpace;
 using Solver = DemSolver<Space>;
 using Coupler = CfdDemCoupler<Space>;
 
-
-// Cadences in steps, derived from the case and dt alone, so a restart resumes them exactly.
-struct Cadence {
-  long long check = 1, snapshot = 0, checkpoint = 0, end = 0;
-};
-
 long long steps_for(double interval, double dt) {
   return interval > 0 ? std::max(1LL, std::llround(interval / dt)) : 0;
 }
 
-std::vector<int> host_coordination(const Solver& solver) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.coordination());
-  return {h.data(), h.data() + h.extent(0)};
-}
+// Cadences in steps, derived from the case and dt alone, so a restart resumes them exactly.
+struct Cadence {
+  long long check = 1, snapshot = 0, checkpoint = 0, end = 0;
 
-double total_weight_scale(const PreparedCase& pc, const Vec3& g) {
-  // sum over particles of m g d_p: the energy scale of the settle criterion.
-  double w = 0;
-  for (std::size_t k = 0; k < pc.shapes.size(); ++k)
-    w += pc.counts[k] * pc.shapes[k].mass * norm(g) * pc.shapes[k].equivalent_diameter;
-  return w > 0 ? w : 1.0;
-}
-
-std::string describe_guard_failure(const DemDiagnostics& d, const Solver& solver, const PreparedCase& pc,
-                                   const CaseConfig& c) {
-  std::ostringstream os;
-  os << "run stopped at step " << solver.step_count() << " (t = " << solver.time() << " s): ";
-  if (d.first_non_finite >= 0) {
-    auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().id);
-    os << "particle " << id(d.first_non_finite)
-       << " has a non-finite position, velocity or force. Likely cause: the time step (dt = " << pc.params.dt
-       << " s, safe bound " << pc.bounds.max_dt << " s) is too large for the contact stiffness (E = "
-       << c.material.youngs_modulus << " Pa), or a particle was inserted overlapping.";
-  } else {
-    const WorstOverlap w = solver.worst_overlap();
-    os << "particle " << w.id_i << " overlaps " << (w.id_j >= 0 ? "particle " + std::to_string(w.id_j) : std::string("a wall"))
-       << " by " << d.max_overlap_ratio << " of d_p, above guard.max_overlap_fraction = "
-       << c.guard.max_overlap_fraction << ". Likely cause: the contacts are too soft for the load (raise "
-       << "material.youngs_modulus) or the time step is too large (dt = " << pc.params.dt << " s).";
+  Cadence(const CaseConfig& c, double dt) {
+    check = std::max(1LL, steps_for(c.settle.check_interval, dt));
+    if (c.output.timeseries_interval > 0) check = steps_for(c.output.timeseries_interval, dt);
+    snapshot = steps_for(c.output.snapshot_interval, dt);
+    checkpoint = steps_for(c.output.checkpoint_interval, dt);
+    end = std::max(1LL, std::llround(c.time.end_time / dt));
   }
-  return os.str();
+};
+
+// One `fluidize run`: set-up, a fresh start or a restart, the time loop (coupled step, gas
+// guard and sweep, checks with the time series, DEM guards, settling and the gas start, output
+// cadences, stop conditions), then the last outputs and the summary.
+class CaseRun {
+ public:
+  CaseRun(const RunOptions& opt, CaseConfig config, PreparedCase pc)
+      : opt_(opt),
+        config_(std::move(config)),
+        pc_(std::move(pc)),
+        case_hash_(sha256_hex(config_.source_text)),
+        solver_(pc_.params, pc_.shapes, upload_particles<Space::memory_space>(pc_.insertion)),
+        settle_(config_, pc_),
+        cadence_(config_, pc_.params.dt) {}
+
+  // Returns 0 when ready, else the exit status.
+  int set_up();
+  int start_or_resume();
+  // Returns the exit status so far (1 when an exception ended the loop).
+  int loop();
+  int finish();
+
+ private:
+  Coupler* gas() { return coupler_ ? &*coupler_ : nullptr; }
+  // The gas fields go into snapshots once the gas is on.
+  const Coupler* gas_for_snapshot() const { return coupler_ && record_.active ? &*coupler_ : nullptr; }
+  TimeseriesRow row() const;
+  void start_gas_now();
+  bool after_gas_step();
+  bool check(bool gas_step);
+  void stop_for_inspection(const std::string& what);
+
+  const RunOptions& opt_;
+  CaseConfig config_;
+  PreparedCase pc_;
+  std::string case_hash_;
+  Solver solver_;
+  std::optional<Coupler> coupler_;
+  std::optional<CoupledStep<Space>> step_;
+  GasSweep sweep_;
+  GasPhaseRecord record_;
+  SettleCriterion settle_;
+  Cadence cadence_;
+  std::optional<RunOutputs> outputs_;
+  DemDiagnostics diag_;
+  long long first_step_ = 0;
+  int last_outside_ = 0;
+  std::string status_ = "end_time_reached";
+  int exit_status_ = 0;
+  double wall_ = 0;
+};
+
+int CaseRun::set_up() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(opt_.output_dir, ec);
+  if (ec) {
+    std::cerr << "fluidize: cannot create output directory '" << opt_.output_dir << "': " << ec.message()
+              << "\n";
+    return 1;
+  }
+  try {
+    if (pc_.coupling) coupler_.emplace(*pc_.coupling, solver_);
+  } catch (const std::exception& e) {
+    std::cerr << "fluidize: " << opt_.case_path << ": gas: " << e.what() << "\n";
+    return 2;
+  }
+  step_.emplace(solver_, gas());
+  if (coupler_ && !config_.gas.sweep_velocities.empty())
+    sweep_ =
+        GasSweep(config_.gas.sweep_velocities, config_.gas.sweep_hold_times, coupler_->gas().parameters().dt);
+  const bool turbulent = coupler_ && config_.gas.turbulence == "k_epsilon";
+  outputs_.emplace(fs::path(opt_.output_dir), TimeseriesLayout(coupler_.has_value(), turbulent), case_hash_,
+                   pc_.shapes);
+  return 0;
 }
 
-bool guard_fired(const DemDiagnostics& d, const CaseConfig& c) {
-  return d.first_non_finite >= 0 || d.max_overlap_ratio > c.guard.max_overlap_fraction;
+int CaseRun::start_or_resume() {
+  try {
+    if (!opt_.restart_path.empty()) {
+      const Checkpoint ck = read_checkpoint(opt_.restart_path);
+      const auto hash = ck.text_attributes.find("case_sha256");
+      if (hash == ck.text_attributes.end() || hash->second != case_hash_) {
+        std::cerr << "fluidize: " << opt_.restart_path
+                  << ": the checkpoint was written for a different case file "
+                  << "(its sha256 differs from " << opt_.case_path << "'s); restart with the same case\n";
+        return 2;
+      }
+      if (coupler_) {
+        CouplingHostState gas_state;
+        if (read_gas_state(ck, gas_state, record_)) {
+          coupler_->restore(gas_state);
+          if (sweep_.active())
+            coupler_->set_superficial_velocity(sweep_.velocity_after(coupler_->gas().steps()));
+        }
+        if (record_.active) step_->resume_gas(record_.start_step);
+      }
+      solver_.restart_from(from_checkpoint(ck));
+      outputs_->resume(solver_.time());
+      std::cerr << "fluidize: restarted from " << opt_.restart_path << " at step " << solver_.step_count()
+                << " (t = " << solver_.time() << " s)\n";
+    } else {
+      if (coupler_ && config_.gas.start == "immediately") start_gas_now();
+      solver_.initialize();
+      outputs_->start();
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "fluidize: " << e.what() << "\n";
+    return 2;
+  }
+  first_step_ = solver_.step_count();
+  diag_ = solver_.diagnostics();
+  last_outside_ = diag_.outside_domain;
+  if (first_step_ == 0) {
+    outputs_->write_row(row());
+    outputs_->write_snapshot(solver_, gas_for_snapshot());
+  }
+  return 0;
+}
+
+TimeseriesRow CaseRun::row() const {
+  TimeseriesRow r = dem_row(diag_, solver_.time(), solver_.step_count(), solver_.particles().size(),
+                            solver_.list_builds(), settle_.weight_scale());
+  if (coupler_ && record_.active) set_gas_columns(r, coupler_->last());
+  return r;
+}
+
+void CaseRun::start_gas_now() {
+  step_->start_gas();
+  record_.active = true;
+  record_.start_step = step_->gas_start_step();
+  record_.start_time = solver_.time();
+}
+
+// After a gas step: its guard, then the sweep's next level. False when the run must stop.
+bool CaseRun::after_gas_step() {
+  const std::string failure = gas_guard_failure(coupler_->last());
+  if (!failure.empty()) {
+    std::ostringstream what;
+    what << "run stopped at step " << solver_.step_count() << " (t = " << solver_.time()
+         << " s): " << failure;
+    stop_for_inspection(what.str());
+    return false;
+  }
+  const long long done = coupler_->gas().steps();
+  if (sweep_.level_boundary(done) && !sweep_.finished(done)) {
+    coupler_->set_superficial_velocity(sweep_.velocity_after(done));
+    std::cerr << "fluidize: t = " << solver_.time() << " s: sweep level " << sweep_.level_after(done) + 1
+              << " of " << sweep_.velocities.size() << ", U = " << sweep_.velocity_after(done) << " m/s\n";
+  }
+  return true;
+}
+
+// A check (every timeseries interval, at every gas step and at the end): the diagnostics, the
+// gas sample, the time-series row, the DEM guards, progress, and settling, which ends a DEM-only
+// run and switches the gas on in a coupled one (the seed's protocol). False when the run stops.
+bool CaseRun::check(bool gas_step) {
+  diag_ = solver_.diagnostics();
+  if (gas_step) {
+    const CouplingMeasurement& m = coupler_->last();
+    const double level = sweep_.active() ? sweep_.level_of_step(coupler_->gas().steps()) : 0;
+    record_.samples.push_back({solver_.time(), level, m.pressure_drop_dynamic, m.bed_height, m.bed_porosity,
+                               m.gas_force_z, diag_.floor_force_z, diag_.wall_force_z, diag_.momentum_z});
+  }
+  outputs_->write_row(row());
+  const std::string failure = dem_guard_failure(diag_, solver_, pc_, config_);
+  if (!failure.empty()) {
+    stop_for_inspection(failure);
+    return false;
+  }
+  if (diag_.outside_domain != last_outside_) {
+    std::cerr << "fluidize: warning: " << diag_.outside_domain
+              << " particle(s) now have their centre outside the domain (kept, counted in timeseries.csv)\n";
+    last_outside_ = diag_.outside_domain;
+  }
+  return true;
+}
+
+void CaseRun::stop_for_inspection(const std::string& what) {
+  const std::string path = outputs_->failure_checkpoint_path();
+  outputs_->write_checkpoint(path, solver_, gas(), record_);
+  std::cerr << "fluidize: " << what << " The state was written to " << path << " for inspection.\n";
+  status_ = "failed";
+  exit_status_ = 1;
+}
+
+int CaseRun::loop() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  ProgressLine progress(config_.output.progress_interval, solver_.time(), config_.time.end_time,
+                        solver_.particles().size(), opt_.quiet);
+  const auto wall_start = std::chrono::steady_clock::now();
+  try {
+    while (solver_.step_count() < cadence_.end) {
+      const bool gas_step = step_->advance();
+      const long long step = solver_.step_count();
+      if (gas_step && !after_gas_step()) break;
+      if (step % cadence_.check == 0 || step == cadence_.end || gas_step) {
+        if (!check(gas_step)) break;
+        progress.update(step - first_step_, solver_.time(), diag_, settle_.energy_per_weight(diag_));
+        if (!record_.active && settle_.at_rest(solver_.time(), diag_)) {
+          if (!coupler_) {
+            status_ = "settled";
+            break;
+          }
+          start_gas_now();
+          std::cerr << "fluidize: bed settled at t = " << solver_.time()
+                    << " s; gas on at U = " << coupler_->gas().parameters().superficial_velocity << " m/s\n";
+          outputs_->write_snapshot(solver_, gas_for_snapshot());
+        }
+      }
+      if (cadence_.snapshot && step % cadence_.snapshot == 0)
+        outputs_->write_snapshot(solver_, gas_for_snapshot());
+      if (cadence_.checkpoint && step % cadence_.checkpoint == 0)
+        outputs_->write_checkpoint(outputs_->checkpoint_path(), solver_, gas(), record_);
+      if (stop_signal) {
+        status_ = stop_signal == SIGINT ? "interrupted_sigint" : "interrupted_sigterm";
+        break;
+      }
+      if (gas_step && sweep_.finished(coupler_->gas().steps())) {
+        status_ = "sweep_complete";
+        break;
+      }
+      if (opt_.max_steps >= 0 && step >= opt_.max_steps) {
+        status_ = "stopped_max_steps";
+        break;
+      }
+    }
+    if (exit_status_ == 0) {
+      diag_ = solver_.diagnostics();
+      outputs_->write_checkpoint(outputs_->checkpoint_path(), solver_, gas(), record_);
+      outputs_->write_snapshot(solver_, gas_for_snapshot());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "fluidize: error at step " << solver_.step_count() << ": " << e.what() << "\n";
+    return 1;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  wall_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return 0;
+}
+
+int CaseRun::finish() {
+  const RunSummaryInput in{opt_,  config_, pc_,   case_hash_, solver_, diag_, settle_.weight_scale(),
+                           gas(), record_, sweep_};
+  const RunEnd end{status_, exit_status_ != 0, wall_, solver_.step_count() - first_step_};
+  {
+    std::ofstream js(outputs_->directory() / "summary.json");
+    js << run_summary(in, end).dump() << "\n";
+  }
+  std::cerr << "fluidize: " << status_ << " at step " << solver_.step_count() << " (t = " << solver_.time()
+            << " s) after " << wall_ << " s wall\n";
+  std::cout << "outputs in " << outputs_->directory().string()
+            << ": summary.json, timeseries.csv, particles.xdmf (ParaView), checkpoint.h5"
+            << (exit_status_ ? ", failure_checkpoint.h5" : "") << "\n";
+  if (status_.rfind("interrupted", 0) == 0 || status_ == "stopped_max_steps")
+    std::cout << "continue with: fluidize run " << opt_.case_path << " -o " << opt_.output_dir
+              << " --restart " << outputs_->checkpoint_path() << "\n";
+  return exit_status_;
 }
 
 }  // namespace
@@ -98,289 +327,11 @@ int run_case(const RunOptions& opt) {
     std::cerr << "fluidize: " << opt.case_path << ": " << e.what() << "\n";
     return 2;
   }
-  const std::string case_hash = sha256_hex(config.source_text);
-  namespace fs = std::filesystem;
-  const fs::path out(opt.output_dir);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) {
-    std::cerr << "fluidize: cannot create output directory '" << opt.output_dir << "': " << ec.message() << "\n";
-    return 1;
-  }
-
-  Solver solver(pc.params, pc.shapes, upload_particles<Space::memory_space>(pc.insertion));
-  std::optional<Coupler> coupler;
-  GasPhaseRecord gas_record;
-  try {
-    if (pc.coupling) coupler.emplace(*pc.coupling, solver);
-  } catch (const std::exception& e) {
-    std::cerr << "fluidize: " << opt.case_path << ": gas: " << e.what() << "\n";
-    return 2;
-  }
-  const bool with_gas = coupler.has_value();
-  const GasSweep sweep = with_gas && !config.gas.sweep_velocities.empty()
-                             ? GasSweep(config.gas.sweep_velocities, config.gas.sweep_hold_times,
-                                        coupler->gas().parameters().dt)
-                             : GasSweep();
-  const bool turbulent = with_gas && config.gas.turbulence == "k_epsilon";
-  const auto columns = timeseries_columns(with_gas, turbulent);
-  const double dt = pc.params.dt;
-  Cadence cad;
-  cad.check = std::max(1LL, steps_for(config.settle.check_interval, dt));
-  if (config.output.timeseries_interval > 0) cad.check = steps_for(config.output.timeseries_interval, dt);
-  cad.snapshot = steps_for(config.output.snapshot_interval, dt);
-  cad.checkpoint = steps_for(config.output.checkpoint_interval, dt);
-  cad.end = std::max(1LL, std::llround(config.time.end_time / dt));
-  const std::string checkpoint_path = (out / "checkpoint.h5").string();
-  const double weight_scale = total_weight_scale(pc, config.gravity);
-  double settle_speed = config.settle.max_velocity;
-  if (settle_speed <= 0) {
-    double d_min = 1e300;
-    for (const Shape& s : pc.shapes) d_min = std::min(d_min, s.equivalent_diameter);
-    settle_speed = 1e-3 * std::sqrt(norm(config.gravity) * d_min);
-  }
-
-  std::optional<TimeseriesWriter> series;
-  std::optional<SnapshotWriter> snapshots;
-  try {
-    if (!opt.restart_path.empty()) {
-      const Checkpoint ck = read_checkpoint(opt.restart_path);
-      const auto hash = ck.text_attributes.find("case_sha256");
-      if (hash == ck.text_attributes.end() || hash->second != case_hash) {
-        std::cerr << "fluidize: " << opt.restart_path << ": the checkpoint was written for a different case file "
-                  << "(its sha256 differs from " << opt.case_path << "'s); restart with the same case\n";
-        return 2;
-      }
-      if (with_gas) {
-        CouplingHostState gas_state;
-        if (read_gas_state(ck, gas_state, gas_record)) {
-          coupler->restore(gas_state);
-          if (sweep.active()) coupler->set_superficial_velocity(sweep.velocity_after(coupler->gas().steps()));
-        }
-      }
-      solver.restart_from(from_checkpoint(ck));
-      series.emplace(TimeseriesWriter::resume((out / "timeseries.csv").string(), columns, solver.time()));
-      snapshots.emplace(SnapshotWriter::resume(out.string(), solver.time()));
-      std::cerr << "fluidize: restarted from " << opt.restart_path << " at step " << solver.step_count()
-                << " (t = " << solver.time() << " s)\n";
-    } else {
-      if (with_gas && config.gas.start == "immediately") {
-        coupler->start();
-        gas_record.active = true;
-      }
-      solver.initialize();
-      series.emplace((out / "timeseries.csv").string(), columns);
-      snapshots.emplace(out.string());
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "fluidize: " << e.what() << "\n";
-    return 2;
-  }
-
-  auto write_checkpoint_now = [&](const std::string& path) {
-    Checkpoint ck = to_checkpoint(solver.export_state());
-    if (with_gas) add_gas_state(ck, coupler->export_state(), gas_record);
-    ck.text_attributes["case_sha256"] = case_hash;
-    ck.text_attributes["fluidize_version"] = query_runtime_info().fluidize_version;
-    write_checkpoint(path, ck);
-  };
-  auto write_snapshot_now = [&]() {
-    ParticleSnapshot snap = make_snapshot(solver.export_state(), pc.shapes, host_coordination(solver));
-    if (with_gas && gas_record.active) snap.gas = gas_snapshot(*coupler);
-    snapshots->write(snap);
-  };
-  auto row = [&](std::vector<double> values) {
-    if (with_gas) {
-      const double U = coupler->last().superficial_velocity;
-      const auto g = gas_row(gas_record.active, turbulent, U, coupler->last());
-      values.insert(values.end(), g.begin(), g.end());
-    }
-    series->write_row(values);
-  };
-
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
-  const int n = solver.particles().size();
-  ProgressLine progress(config.output.progress_interval, solver.time(), config.time.end_time, n, opt.quiet);
-  const long long first_step = solver.step_count();
-  const auto wall_start = std::chrono::steady_clock::now();
-  std::string status = "end_time_reached";
-  DemDiagnostics diag = solver.diagnostics();
-  if (first_step == 0) {
-    row({0, 0, diag.kinetic_energy, diag.kinetic_energy / weight_scale, diag.max_speed, double(diag.contacts),
-         double(diag.wall_contacts), 0.0, diag.max_overlap_ratio, double(diag.outside_domain),
-         double(solver.list_builds()), 0.0, 0.0, double(diag.cohesive_pairs), diag.floor_force_z,
-         diag.wall_force_z, diag.momentum_z});
-    write_snapshot_now();
-  }
-  int last_outside = diag.outside_domain;
-  int exit_status = 0;
-  // A guard (DEM or gas) stops the run: the state goes to failure_checkpoint.h5 for inspection.
-  auto stop_for_inspection = [&](const std::string& what) {
-    const std::string path = (out / "failure_checkpoint.h5").string();
-    write_checkpoint_now(path);
-    std::cerr << "fluidize: " << what << " The state was written to " << path << " for inspection.\n";
-    status = "failed";
-    exit_status = 1;
-  };
-
-  try {
-    while (solver.step_count() < cad.end) {
-      solver.step();
-      const long long step = solver.step_count();
-      bool gas_step = false;
-      if (gas_record.active && coupler->due(step - gas_record.start_step)) {
-        coupler->couple();
-        gas_step = true;
-        const std::string failure = gas_guard_failure(coupler->last());
-        if (!failure.empty()) {
-          std::ostringstream what;
-          what << "run stopped at step " << step << " (t = " << solver.time() << " s): " << failure;
-          stop_for_inspection(what.str());
-          break;
-        }
-        const long long done = coupler->gas().steps();
-        if (sweep.level_boundary(done) && !sweep.finished(done)) {
-          coupler->set_superficial_velocity(sweep.velocity_after(done));
-          std::cerr << "fluidize: t = " << solver.time() << " s: sweep level " << sweep.level_after(done) + 1 << " of "
-                    << sweep.velocities.size() << ", U = " << sweep.velocity_after(done) << " m/s\n";
-        }
-      }
-      const bool check_now = step % cad.check == 0 || step == cad.end || gas_step;
-      if (check_now) {
-        diag = solver.diagnostics();
-        if (gas_step) {
-          const CouplingMeasurement& m = coupler->last();
-          const double level = sweep.active() ? sweep.level_of_step(coupler->gas().steps()) : 0;
-          gas_record.samples.push_back({solver.time(), level, m.pressure_drop_dynamic, m.bed_height, m.bed_porosity,
-                                        m.gas_force_z, diag.floor_force_z, diag.wall_force_z, diag.momentum_z});
-        }
-        const double ke_per_weight = diag.kinetic_energy / weight_scale;
-        row({solver.time(), double(step), diag.kinetic_energy, ke_per_weight, diag.max_speed, double(diag.contacts),
-             double(diag.wall_contacts), n ? 2.0 * diag.contacts / n : 0.0, diag.max_overlap_ratio,
-             double(diag.outside_domain), double(solver.list_builds()), double(diag.iteration_cap_hits),
-             double(diag.deep_overlaps), double(diag.cohesive_pairs), diag.floor_force_z, diag.wall_force_z,
-             diag.momentum_z});
-        if (guard_fired(diag, config)) {
-          stop_for_inspection(describe_guard_failure(diag, solver, pc, config));
-          break;
-        }
-        if (diag.outside_domain != last_outside) {
-          std::cerr << "fluidize: warning: " << diag.outside_domain
-                    << " particle(s) now have their centre outside the domain (kept, counted in timeseries.csv)\n";
-          last_outside = diag.outside_domain;
-        }
-        progress.update(step - first_step, solver.time(), diag, ke_per_weight);
-        if (config.settle.enabled && !gas_record.active && solver.time() >= config.settle.min_time &&
-            ke_per_weight < config.settle.max_kinetic_energy_per_weight && diag.max_speed < settle_speed) {
-          if (!with_gas) {
-            status = "settled";
-            break;
-          }
-          // The seed's protocol: the poured bed is at rest, now the gas comes on.
-          coupler->start();
-          gas_record.active = true;
-          gas_record.start_step = step;
-          gas_record.start_time = solver.time();
-          std::cerr << "fluidize: bed settled at t = " << solver.time() << " s; gas on at U = "
-                    << coupler->gas().parameters().superficial_velocity << " m/s\n";
-          write_snapshot_now();
-        }
-      }
-      if (cad.snapshot && step % cad.snapshot == 0) write_snapshot_now();
-      if (cad.checkpoint && step % cad.checkpoint == 0) write_checkpoint_now(checkpoint_path);
-      if (stop_signal) {
-        status = stop_signal == SIGINT ? "interrupted_sigint" : "interrupted_sigterm";
-        break;
-      }
-      if (gas_step && sweep.finished(coupler->gas().steps())) {
-        status = "sweep_complete";
-        break;
-      }
-      if (opt.max_steps >= 0 && step >= opt.max_steps) {
-        status = "stopped_max_steps";
-        break;
-      }
-    }
-    if (exit_status == 0) {
-      diag = solver.diagnostics();
-      write_checkpoint_now(checkpoint_path);
-      write_snapshot_now();
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "fluidize: error at step " << solver.step_count() << ": " << e.what() << "\n";
-    return 1;
-  }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const long long steps_done = solver.step_count() - first_step;
-  const RuntimeInfo info = query_runtime_info();
-
-  JsonObject summary;
-  summary.set("case", config.name).set("status", status);
-  summary.set("particles", n).set("steps", solver.step_count()).set("steps_this_run", steps_done);
-  summary.set("simulated_time_s", solver.time()).set("dt_s", dt).set("wall_time_s", wall);
-  summary.set("particle_steps_per_second", wall > 0 ? double(n) * steps_done / wall : 0.0);
-  JsonObject ts;
-  ts.set("rayleigh_time_s", pc.bounds.rayleigh_time).set("hertz_time_s", pc.bounds.hertz_time)
-      .set("impact_speed_m_s", pc.bounds.impact_speed).set("max_dt_s", pc.bounds.max_dt);
-  summary.set("time_step", ts);
-  JsonObject cj;
-  cj.set("hamaker_J", pc.params.vdw.hamaker).set("h_min_m", pc.params.vdw.h_min).set("h_max_m", pc.params.vdw.h_max)
-      .set("walls", pc.params.wall_cohesion);
-  summary.set("cohesion", cj);
-  JsonObject dj;
-  dj.set("kinetic_energy_J", diag.kinetic_energy).set("kinetic_energy_per_weight", diag.kinetic_energy / weight_scale)
-      .set("max_speed_m_s", diag.max_speed).set("contacts", diag.contacts).set("wall_contacts", diag.wall_contacts)
-      .set("max_overlap_ratio", diag.max_overlap_ratio).set("outside_domain", diag.outside_domain)
-      .set("iteration_cap_hits", diag.iteration_cap_hits).set("deep_overlaps", diag.deep_overlaps)
-      .set("pair_list_builds", solver.list_builds()).set("cohesive_pairs", diag.cohesive_pairs);
-  summary.set("diagnostics", dj);
-  const StepTimers& t = solver.timers();
-  JsonObject tj;
-  tj.set("broad_phase_s", t.broad_phase).set("narrow_phase_s", t.narrow_phase).set("forces_s", t.forces)
-      .set("integration_s", t.integration).set("gas_and_coupling_s", with_gas ? coupler->gas_seconds() : 0.0);
-  summary.set("timers", tj);
-
-  if (exit_status == 0) {
-    const DemHostState s = solver.export_state();
-    PackingInput pin{pc.params.box, pc.shapes, s.shape, s.position, s.quaternion, host_coordination(solver)};
-    const PackingMeasurement m = measure_packing(pin);
-    JsonObject pj;
-    pj.set("valid", m.valid).set("method", m.note);
-    if (m.valid) {
-      pj.set("porosity", m.porosity).set("porosity_standard_error", m.porosity_standard_error)
-          .set("coordination_number", m.coordination_number).set("order_parameter", m.order_parameter)
-          .set("nematic_order", m.nematic_order).set("bed_height_m", m.bed_height)
-          .set("particles_in_region", m.particles_in_region)
-          .set("region_z_m", std::vector<double>{m.region_z_lo, m.region_z_hi})
-          .set("region_x_m", std::vector<double>{m.region_x_lo, m.region_x_hi});
-    }
-    summary.set("packing", pj);
-  }
-  if (with_gas) summary.set("gas", gas_summary(config, pc, *coupler, gas_record, sweep));
-  JsonObject prov;
-  prov.set("fluidize_version", info.fluidize_version).set("git_commit", info.git_commit)
-      .set("kokkos_version", info.kokkos_version).set("execution_space", info.default_execution_space)
-      .set("threads", info.concurrency).set("host_simd_lanes", info.host_simd_lanes)
-      .set("case_file", opt.case_path).set("case_sha256", case_hash)
-      .set("restarted_from", opt.restart_path);
-  summary.set("provenance", prov);
-  {
-    std::ofstream js(out / "summary.json");
-    js << summary.dump() << "\n";
-  }
-
-  std::cerr << "fluidize: " << status << " at step " << solver.step_count() << " (t = " << solver.time()
-            << " s) after " << wall << " s wall\n";
-  std::cout << "outputs in " << out.string() << ": summary.json, timeseries.csv, particles.xdmf (ParaView), "
-            << "checkpoint.h5" << (exit_status ? ", failure_checkpoint.h5" : "") << "\n";
-  if (status.rfind("interrupted", 0) == 0 || status == "stopped_max_steps")
-    std::cout << "continue with: fluidize run " << opt.case_path << " -o " << opt.output_dir << " --restart "
-              << checkpoint_path << "\n";
-  return exit_status;
+  CaseRun run(opt, std::move(config), std::move(pc));
+  if (const int rc = run.set_up()) return rc;
+  if (const int rc = run.start_or_resume()) return rc;
+  if (const int rc = run.loop()) return rc;
+  return run.finish();
 }
 
 }  // namespace fluidize

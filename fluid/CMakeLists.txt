@@ -3,8 +3,3 @@
 add_library(fluidize_fluid gas_solver.cpp k_epsilon.cpp particle_gas_coupling.cpp)
 target_link_libraries(fluidize_fluid PUBLIC fluidize_kernels)
 fluidize_project_target(fluidize_fluid)
-
-# The coupling scheme between the DEM time loop and the gas solver.
-add_library(fluidize_cfd_dem cfd_dem_coupler.cpp)
-target_link_libraries(fluidize_cfd_dem PUBLIC fluidize_fluid fluidize_dem)
-fluidize_project_target(fluidize_cfd_dem)

@@ -10,11 +10,13 @@
 
 #include "core/constants.hpp"
 #include "core/quaternion.hpp"
-#include "fluid/cfd_dem_coupler.hpp"
+#include "coupling/coupled_step.hpp"
 #include "fluid/drag_laws.hpp"
 #include "tests/dem_test_setup.hpp"
 
 namespace {
+
+using fluidize::pi;
 
 using fluidize::CouplingSettings;
 using fluidize::DemParameters;
@@ -71,18 +73,14 @@ Fall fall_through_column(const Shape& s, Quat orientation) {
   c.gas.dt = c.dem_steps_per_gas_step * p.dt;
   c.probe_height = 0.19;
   Coupler coupler(c, dem);
-  coupler.start();
+  fluidize::CoupledStep<TestExecSpace> step(dem, &coupler);
+  step.start_gas();
   dem.initialize();
   const Vec3 axis = fluidize::rotate(orientation, Vec3{0, 0, 1});
   Fall f{0, terminal_velocity(s, axis), 0};
   const int steps = static_cast<int>(0.25 / p.dt);  // ~7 relaxation times
-  for (int k = 1; k <= steps; ++k) {
-    dem.step();
-    if (coupler.due(k)) {
-      coupler.couple();
-      f.worst_imbalance = std::fmax(f.worst_imbalance, coupler.last().momentum_imbalance);
-    }
-  }
+  for (int k = 1; k <= steps; ++k)
+    if (step.advance()) f.worst_imbalance = std::fmax(f.worst_imbalance, coupler.last().momentum_imbalance);
   f.speed = -fluidize::testing::read_back(dem.particles()).velocity[0].z;
   return f;
 }

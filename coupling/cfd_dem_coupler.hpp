@@ -1,5 +1,5 @@
 #pragma once
-// The CFD-DEM coupling scheme (MODEL.md 7, the seed's): every `dem_steps_per_gas_step` DEM steps,
+// The CFD-DEM coupling scheme (docs/model.md section 7, the seed's): every `dem_steps_per_gas_step` DEM steps,
 //   DEM positions -> porosity and exchange coefficients per cell -> one gas step ->
 //   drag and pressure-gradient force per particle -> held fixed over the next DEM sub-steps.
 // The particle-fluid force enters the DEM as its external force; the force of the evaluation

@@ -1,4 +1,4 @@
-#include "fluid/cfd_dem_coupler.hpp"
+#include "coupling/cfd_dem_coupler.hpp"
 
 #include <chrono>
 #include <cmath>
