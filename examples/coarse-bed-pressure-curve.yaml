@@ -1,5 +1,6 @@
-# The coarse-bed acceptance run of the gas coupling (tests/cli/coarse_bed_acceptance.cmake runs it
-# in CI): 12,000 spheres of d_p = 1 mm poured into the seed's 60 d_p width (60 x 6 x 150 d_p,
+# The coarse-bed validation run of the gas coupling (scripts/validate.sh runs it and records the
+# figures in docs/validation.md; CI runs tests/cases/short-bed-pressure-curve.yaml, a short
+# version): 12,000 spheres of d_p = 1 mm poured into the seed's 60 d_p width (60 x 6 x 150 d_p,
 # periodic in y) and settled (a 29 mm bed), then a gas velocity sweep on cells of 3 d_p with
 # Ergun/Wen-Yu drag: U = 0.1 and 0.2 m/s (below U_mf, about 0.36 m/s by Ergun at the bed's
 # porosity: the fixed bed, whose pressure drop follows Ergun's curve) and 0.8 m/s (a bubbling and

@@ -20,7 +20,7 @@ fluidize_add_test(test_gas_column SOURCES test_gas_column.cpp LIBS fluidize_flui
 fluidize_add_test(test_k_epsilon SOURCES test_k_epsilon.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_gas_sweep SOURCES test_gas_sweep.cpp LIBS fluidize_core)
 fluidize_add_test(test_gas_coupling SOURCES test_gas_coupling.cpp LIBS fluidize_fluid)
-fluidize_add_test(test_cfd_dem SOURCES test_cfd_dem.cpp LIBS fluidize_cfd_dem)
+fluidize_add_test(test_cfd_dem SOURCES test_cfd_dem.cpp LIBS fluidize_coupling)
 
 add_executable(compare_checkpoints tools/compare_checkpoints.cpp)
 target_link_libraries(compare_checkpoints PRIVATE fluidize_io)
@@ -109,19 +109,27 @@ add_test(NAME cli_bench_small_bed COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE
          -DEXPECT_RC=0
          "-DEXPECT_TEXT=\\| 2.5 \\| 200 \\| [0-9]+ \\| [0-9.]+ \\| [0-9]+ \\| [0-9.]+ M \\| [0-9]+ % \\| [0-9]+ % \\| [0-9]+ % \\| [0-9]+ % \\| [1-9][0-9]* % \\|"
          -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
-# The coarse-bed acceptance (about 30 minutes on 2 cores; OpenMP builds only, the sanitizer build
-# would take hours): the fixed bed follows Ergun, the fluidized bed carries its buoyant weight
-# within the issue's 3 %. Measured (2026-12-15): 0.96 of Ergun at 0.1 and 0.2 m/s, 0.988 of the
-# weight at 0.8 m/s (0.977 on another trajectory); a 14 d_p bed read 0.955-0.975, its floor
-# carrying 2.3-3 % (the example's header says why the bed is 29 d_p deep).
+# The coarse-bed acceptance of the gas coupling: below U_mf the fixed bed follows the drag law's
+# fixed-bed curve, above it the pressure drop carries the buoyant weight less what the floor and
+# walls carry, and the particles' momentum balance closes. CI runs the short bed (3000 spheres,
+# label acceptance, a few minutes); scripts/validate.sh runs the full one (12,000 spheres, about
+# 35 minutes on 2 cores, label validation) and records its figures in docs/validation.md. OpenMP
+# builds only: the sanitizer build would take hours.
 if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "openmp")
-  add_test(NAME acceptance_coarse_bed_pressure_curve
+  add_test(NAME acceptance_short_bed_pressure_curve
+           COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/short-bed-pressure-curve.yaml
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/acceptance_short_bed
+                   -DWEIGHT_LO=0.93 -DWEIGHT_HI=1.03 -DLAW_LO=0.9 -DLAW_HI=1.0
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/coarse_bed_acceptance.cmake")
+  set_tests_properties(acceptance_short_bed_pressure_curve PROPERTIES PROCESSORS 2 TIMEOUT 1800 LABELS acceptance)
+  add_test(NAME validation_coarse_bed_pressure_curve
            COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize>
                    -DCASE=${PROJECT_SOURCE_DIR}/examples/coarse-bed-pressure-curve.yaml
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/acceptance_coarse_bed
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/validation_coarse_bed
                    -DWEIGHT_LO=0.97 -DWEIGHT_HI=1.03 -DLAW_LO=0.9 -DLAW_HI=1.0
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/coarse_bed_acceptance.cmake")
-  set_tests_properties(acceptance_coarse_bed_pressure_curve PROPERTIES PROCESSORS 2 TIMEOUT 4500 LABELS acceptance)
+  set_tests_properties(validation_coarse_bed_pressure_curve PROPERTIES PROCESSORS 2 TIMEOUT 4500 LABELS validation)
 endif()
 add_test(NAME cli_run_missing_case COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
          "-DARGS=run;no-such-case.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_missing"
