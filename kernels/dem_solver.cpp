@@ -1,6 +1,7 @@
 #include "kernels/dem_solver.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <stdexcept>
 
 #include "core/backends.hpp"
@@ -11,6 +12,7 @@
 #include "kernels/laws/ellipsoid.hpp"
 #include "kernels/laws/rigid_rotation.hpp"
 #include "kernels/laws/wall_contact.hpp"
+#include "kernels/laws/wall_load.hpp"
 #include "kernels/parallel/deterministic_sum.hpp"
 #include "kernels/particle_order.hpp"
 #include "kernels/sphere_pair_forces.hpp"
@@ -516,21 +518,15 @@ void DemSolver<ExecSpace>::gather_forces_and_walls(bool finish_kick) {
                 sphere ? sphere_wall_contact(c, s.semi_axes.x, walls.point[w], walls.normal[w])
                           : detect_wall_contact(c, EllipsoidFrame{load_symmetric(shape_A, i), load_symmetric(shape_Q, i)},
                                                 walls.point[w], walls.normal[w]);
-            if (wc.touching) {
-              const Vec3 v_rel = -(load3(v, i) + cross(wi, wc.point));
-              const ContactResponse r =
-                  law.evaluate(wc.overlap, wc.radius, s.mass, wc.normal, v_rel, wi, history, dt);
-              updated = r.tangential_displacement;
-              from_wall += r.force_i;
-              ti += cross(wc.point, r.force_i) + r.rolling_torque_i;
+            const WallLoad load = wall_load(law, vdw, wall_cohesion, wc, s, load3(v, i), wi, history, dt);
+            from_wall = load.force;
+            updated = load.tangential;
+            if (load.touching) {
+              ti += load.contact_torque;
               ++touching_walls;
-              worst = max_with(worst, wc.overlap / s.equivalent_diameter);
+              worst = max_with(worst, load.overlap_ratio);
             }
-            if (wall_cohesion) {
-              const VdwWallResult attraction = van_der_waals_wall(vdw, wc, s.semi_axes);
-              from_wall += attraction.force;
-              ti += attraction.torque;
-            }
+            if (wall_cohesion) ti += load.cohesion_torque;
           }
           fi += from_wall;
           walls_z += from_wall.z;
@@ -555,9 +551,43 @@ void DemSolver<ExecSpace>::gather_forces_and_walls(bool finish_kick) {
       });
 }
 
+namespace {
+
+// What the diagnostics take from each particle, in one pass: sums (in index order, so their
+// bits do not depend on the thread count), extremes and counts.
+struct ParticleTally {
+  double kinetic_energy = 0, floor_force_z = 0, wall_force_z = 0, momentum_z = 0;
+  double max_speed = 0, max_wall_overlap = 0;
+  int wall_contacts = 0, outside = 0;
+  int first_non_finite = INT_MAX;  // the lowest index with a non-finite state
+  KOKKOS_INLINE_FUNCTION void add(const ParticleTally& o) {
+    kinetic_energy += o.kinetic_energy;
+    floor_force_z += o.floor_force_z;
+    wall_force_z += o.wall_force_z;
+    momentum_z += o.momentum_z;
+    max_speed = kx::fmax(max_speed, o.max_speed);
+    max_wall_overlap = kx::fmax(max_wall_overlap, o.max_wall_overlap);
+    wall_contacts += o.wall_contacts;
+    outside += o.outside;
+    first_non_finite = o.first_non_finite < first_non_finite ? o.first_non_finite : first_non_finite;
+  }
+};
+
+// And from each pair of the list.
+struct PairTally {
+  int contacts = 0, cohesive = 0;
+  double max_overlap = 0;
+  KOKKOS_INLINE_FUNCTION void add(const PairTally& o) {
+    contacts += o.contacts;
+    cohesive += o.cohesive;
+    max_overlap = kx::fmax(max_overlap, o.max_overlap);
+  }
+};
+
+}  // namespace
+
 template <class ExecSpace>
 DemDiagnostics DemSolver<ExecSpace>::diagnostics() {
-  DemDiagnostics d;
   const int n = particles_.size();
   const Box box = params_.box;
   auto x = particles_.position;
@@ -569,65 +599,53 @@ DemDiagnostics DemSolver<ExecSpace>::diagnostics() {
   auto table = shapes_.device;
   auto wall_touching = wall_touching_;
   auto wall_overlap_ratio = wall_overlap_ratio_;
-  using Range = Kokkos::RangePolicy<ExecSpace>;
-
-  d.kinetic_energy = deterministic_sum<ExecSpace>("dem::kinetic_energy", n, KOKKOS_LAMBDA(const int i) {
-    const Shape& s = table(shape(i));
-    const Vec3 w = angular_velocity_space(load_quat(q, i), load3(L, i), s.inertia);
-    return 0.5 * s.mass * norm2(load3(v, i)) + 0.5 * dot(w, load3(L, i));
-  });
-  Kokkos::parallel_reduce(
-      "dem::max_speed", Range(0, n), KOKKOS_LAMBDA(const int i, double& m) { m = kx::fmax(m, norm(load3(v, i))); },
-      Kokkos::Max<double>(d.max_speed));
   auto wall_force_z = wall_force_z_;
-  d.floor_force_z = deterministic_sum<ExecSpace>(
-      "dem::floor_force_z", n, KOKKOS_LAMBDA(const int i) { return wall_force_z(i, 0); });
-  d.wall_force_z = deterministic_sum<ExecSpace>(
-      "dem::wall_force_z", n, KOKKOS_LAMBDA(const int i) { return wall_force_z(i, 1); });
-  d.momentum_z = deterministic_sum<ExecSpace>(
-      "dem::momentum_z", n, KOKKOS_LAMBDA(const int i) { return table(shape(i)).mass * v(i, 2); });
-  Kokkos::parallel_reduce(
-      "dem::wall_contacts", Range(0, n), KOKKOS_LAMBDA(const int i, int& c) { c += wall_touching(i); },
-      d.wall_contacts);
-  double wall_worst = 0;
-  Kokkos::parallel_reduce(
-      "dem::wall_overlap", Range(0, n),
-      KOKKOS_LAMBDA(const int i, double& m) { m = kx::fmax(m, wall_overlap_ratio(i)); },
-      Kokkos::Max<double>(wall_worst));
-  Kokkos::parallel_reduce(
-      "dem::outside", Range(0, n),
-      KOKKOS_LAMBDA(const int i, int& c) {
+  const ParticleTally pt = deterministic_reduce<ExecSpace, ParticleTally>(
+      "dem::particle_diagnostics", n, KOKKOS_LAMBDA(const int i) {
+        ParticleTally t;
+        const Shape& s = table(shape(i));
+        const Vec3 vi = load3(v, i);
+        const Vec3 w = angular_velocity_space(load_quat(q, i), load3(L, i), s.inertia);
+        t.kinetic_energy = 0.5 * s.mass * norm2(vi) + 0.5 * dot(w, load3(L, i));
+        t.floor_force_z = wall_force_z(i, 0);
+        t.wall_force_z = wall_force_z(i, 1);
+        t.momentum_z = s.mass * vi.z;
+        t.max_speed = norm(vi);
+        t.max_wall_overlap = wall_overlap_ratio(i);
+        t.wall_contacts = wall_touching(i);
         const Vec3 p = load3(x, i);
         const bool inside = p.x >= box.lo.x && p.x <= box.hi.x && p.z >= box.lo.z && p.z <= box.hi.z &&
                             (box.periodic_y || (p.y >= box.lo.y && p.y <= box.hi.y));
-        c += inside ? 0 : 1;
-      },
-      d.outside_domain);
-  int bad = n;
-  Kokkos::parallel_reduce(
-      "dem::non_finite", Range(0, n),
-      KOKKOS_LAMBDA(const int i, int& first_bad) {
-        bool ok = true;
+        t.outside = inside ? 0 : 1;
+        bool finite = true;
         for (int k = 0; k < 3; ++k)
-          ok = ok && kx::isfinite(x(i, k)) && kx::isfinite(v(i, k)) && kx::isfinite(f(i, k));
-        if (!ok && i < first_bad) first_bad = i;
-      },
-      Kokkos::Min<int>(bad));
-  d.first_non_finite = bad < n ? bad : -1;
-
+          finite = finite && kx::isfinite(x(i, k)) && kx::isfinite(v(i, k)) && kx::isfinite(f(i, k));
+        if (!finite) t.first_non_finite = i;
+        return t;
+      });
   auto touching = pair_touching_;
-  auto overlap_ratio = pair_overlap_ratio_;
-  const int np = list_.num_pairs();
-  Kokkos::parallel_reduce(
-      "dem::contacts", Range(0, np), KOKKOS_LAMBDA(const int p, int& c) { c += touching(p); }, d.contacts);
   auto cohesive = pair_cohesive_;
-  Kokkos::parallel_reduce(
-      "dem::cohesive_pairs", Range(0, np), KOKKOS_LAMBDA(const int p, int& c) { c += cohesive(p); }, d.cohesive_pairs);
-  double pair_worst = 0;
-  Kokkos::parallel_reduce(
-      "dem::pair_overlap", Range(0, np), KOKKOS_LAMBDA(const int p, double& m) { m = kx::fmax(m, overlap_ratio(p)); },
-      Kokkos::Max<double>(pair_worst));
-  d.max_overlap_ratio = pair_worst > wall_worst ? pair_worst : wall_worst;
+  auto overlap_ratio = pair_overlap_ratio_;
+  const PairTally pairs = deterministic_reduce<ExecSpace, PairTally>(
+      "dem::pair_diagnostics", list_.num_pairs(), KOKKOS_LAMBDA(const int p) {
+        PairTally t;
+        t.contacts = touching(p);
+        t.cohesive = cohesive(p);
+        t.max_overlap = overlap_ratio(p);
+        return t;
+      });
+  DemDiagnostics d;
+  d.kinetic_energy = pt.kinetic_energy;
+  d.max_speed = pt.max_speed;
+  d.floor_force_z = pt.floor_force_z;
+  d.wall_force_z = pt.wall_force_z;
+  d.momentum_z = pt.momentum_z;
+  d.wall_contacts = pt.wall_contacts;
+  d.outside_domain = pt.outside;
+  d.first_non_finite = pt.first_non_finite < n ? pt.first_non_finite : -1;
+  d.contacts = pairs.contacts;
+  d.cohesive_pairs = pairs.cohesive;
+  d.max_overlap_ratio = pairs.max_overlap > pt.max_wall_overlap ? pairs.max_overlap : pt.max_wall_overlap;
   d.iteration_cap_hits = iteration_cap_hits_;
   d.deep_overlaps = deep_overlaps_;
   return d;
