@@ -23,10 +23,10 @@ struct PreparedCase {
   std::optional<CouplingSettings> coupling;  // set when the case has a gas section
 };
 
-// Inserts the particles and fixes the time step. A user's dt above the safe bound is a
-// CaseFileError naming time.dt and the bound; insertion failures name the setting to change; a
-// gas step above the stable bound names gas.dem_steps_per_gas_step.
-PreparedCase prepare_case(const CaseConfig& config, const std::string& source_name);
+// The solver's parameters from a case the reader has validated and derived (time step, cut-offs,
+// gas step), and the inserted particles. Insertion failures (std::runtime_error) name the setting
+// to change.
+PreparedCase prepare_case(const CaseConfig& config);
 
 template <class MemorySpace>
 ParticleState<MemorySpace> upload_particles(const InsertionResult& insertion) {

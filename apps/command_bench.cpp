@@ -16,6 +16,7 @@
 #include "core/constants.hpp"
 #include "coupling/coupled_step.hpp"
 #include "io/checkpoint.hpp"
+#include "io/case_file.hpp"
 
 namespace fluidize::cli {
 
@@ -43,7 +44,9 @@ CaseConfig bench_case(const BenchOptions& o, double alpha) {
   // A dense random fill (solid fraction ~0.28) just above the floor, so the bed forms quickly.
   const double volume = o.particles * pi / 6 * d * d * d;
   c.insertion.region_bottom = 2 * d;
-  c.insertion.region_top = std::min(c.insertion.region_bottom + volume / (0.28 * 60 * d * 6 * d), 470 * d);
+  // At least 5 d_p tall, so that a small bed's region holds its longest particles (up to alpha 10).
+  const double fill_top = c.insertion.region_bottom + volume / (0.28 * 60 * d * 6 * d);
+  c.insertion.region_top = std::min(std::max(fill_top, c.insertion.region_bottom + 5 * d), 470 * d);
   c.insertion.max_attempts_per_particle = 20000;
   if (o.gas_velocity > 0) {  // the seed's gas grid: 20 x 160 cells of 3 d_p, one across the thickness
     c.gas.enabled = true;
@@ -53,6 +56,7 @@ CaseConfig bench_case(const BenchOptions& o, double alpha) {
     c.gas.superficial_velocity = o.gas_velocity;
     c.gas.dem_steps_per_gas_step = o.dem_steps_per_gas_step;
   }
+  complete_case(c, "bench");
   return c;
 }
 
@@ -71,10 +75,9 @@ int run_bench(const BenchOptions& o) {
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   for (double alpha : o.alphas) {
-    const CaseConfig config = bench_case(o, alpha);
     PreparedCase pc;
     try {
-      pc = prepare_case(config, "bench");
+      pc = prepare_case(bench_case(o, alpha));
     } catch (const std::exception& e) {
       std::cerr << "fluidize bench: " << e.what() << "\n";
       return exit_usage;

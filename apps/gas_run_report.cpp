@@ -5,6 +5,7 @@
 
 #include "core/backends.hpp"
 #include "fluid/sphericity.hpp"
+#include "io/case_file.hpp"
 
 namespace fluidize {
 
@@ -81,8 +82,8 @@ JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDem
                        const GasPhaseRecord& r, const GasSweep& sweep) {
   JsonObject g;
   const GasGrid& grid = coupler.gas().grid();
-  g.set("superficial_velocity_m_s", c.gas.superficial_velocity).set("drag_law", c.gas.drag_law)
-      .set("turbulence", c.gas.turbulence)
+  g.set("superficial_velocity_m_s", c.gas.superficial_velocity).set("drag_law", choice_name(c.gas.drag_law))
+      .set("turbulence", choice_name(c.gas.turbulence))
       .set("cells", std::vector<double>{double(grid.nx), double(grid.ny), double(grid.nz)})
       .set("gas_dt_s", coupler.gas().parameters().dt).set("dem_steps_per_gas_step", c.gas.dem_steps_per_gas_step)
       .set("probe_height_m", coupler.settings().probe_height).set("started", r.active)

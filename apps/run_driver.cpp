@@ -121,7 +121,7 @@ int CaseRun::set_up() {
   if (coupler_ && !config_.gas.sweep_velocities.empty())
     sweep_ =
         GasSweep(config_.gas.sweep_velocities, config_.gas.sweep_hold_times, coupler_->gas().parameters().dt);
-  const bool turbulent = coupler_ && config_.gas.turbulence == "k_epsilon";
+  const bool turbulent = coupler_ && config_.gas.turbulence == GasTurbulence::k_epsilon;
   outputs_.emplace(fs::path(opt_.output_dir), TimeseriesLayout(coupler_.has_value(), turbulent), case_hash_,
                    pc_.shapes);
   return 0;
@@ -152,7 +152,7 @@ int CaseRun::start_or_resume() {
       std::cerr << "fluidize: restarted from " << opt_.restart_path << " at step " << solver_.step_count()
                 << " (t = " << solver_.time() << " s)\n";
     } else {
-      if (coupler_ && config_.gas.start == "immediately") start_gas_now();
+      if (coupler_ && config_.gas.start == GasStart::immediately) start_gas_now();
       solver_.initialize();
       outputs_->start();
     }
@@ -319,7 +319,7 @@ int run_case(const RunOptions& opt) {
   PreparedCase pc;
   try {
     config = load_case_file(opt.case_path);
-    pc = prepare_case(config, opt.case_path);
+    pc = prepare_case(config);
   } catch (const CaseFileError& e) {
     std::cerr << "fluidize: " << e.what() << "\n";
     return 2;

@@ -1,13 +1,18 @@
 #pragma once
-// A case as read from its YAML file: plain data in SI units, already validated
-// (io/case_file.hpp does the reading and every check). docs/case-file.md lists the keys.
+// A case as read from its YAML file: typed data in SI units, already validated, with what the
+// keys imply derived and checked with them (io/case_file.hpp does the reading, the derivation and
+// every check). docs/case-file.md lists the keys.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/material.hpp"
+#include "core/shape.hpp"
+#include "core/time_step.hpp"
 #include "core/vec3.hpp"
+#include "fluid/drag_laws.hpp"
+#include "kernels/laws/contact_normal.hpp"
 
 namespace fluidize {
 
@@ -65,7 +70,7 @@ struct NeighborConfig {
 
 // Narrow phase of ellipsoid pairs: how the contact normal and overlap are defined.
 struct ContactConfig {
-  std::string normal = "geometric_potential";  // the seed's GP normal and depth, or minimum_translation
+  ContactNormal normal = ContactNormal::geometric_potential;  // the seed's GP normal and depth
 };
 
 struct GuardConfig {
@@ -82,6 +87,9 @@ struct CohesionConfig {
   bool walls = true;             // walls attract the particles too
 };
 
+enum class GasStart { after_settling, immediately };
+enum class GasTurbulence { laminar, k_epsilon };
+
 // The gas phase and its coupling (docs/model.md section 5-7). Absent: a DEM-only run.
 struct GasConfig {
   bool enabled = false;             // true when the case has a gas section
@@ -94,13 +102,25 @@ struct GasConfig {
   std::vector<double> sweep_hold_times;  // one per velocity (a single hold_time is repeated)
   int cells_x = 0, cells_y = 1, cells_z = 0;  // grid over width, thickness, height
   int dem_steps_per_gas_step = 50;  // DEM sub-steps per gas step
-  std::string drag_law = "hoelzer_sommerfeld";  // or di_felice, ergun_wen_yu (spheres)
-  std::string start = "after_settling";         // or "immediately"
+  DragLaw drag_law = DragLaw::hoelzer_sommerfeld;
+  GasStart start = GasStart::after_settling;  // the seed's protocol: pour, settle, then gas
   double probe_height = 0;          // upper plane of the pressure drop [m]; 0: 0.9 x domain.height
   double pressure_tolerance = 1e-10;  // relative residual of the pressure solve
-  std::string turbulence = "laminar";  // or "k_epsilon": the seed's effective viscosity
+  GasTurbulence turbulence = GasTurbulence::laminar;  // or k_epsilon: the seed's effective viscosity
   double inlet_turbulence_intensity = 0.05;  // k-epsilon: r.m.s. fluctuation / U at the distributor
   double inlet_length_scale = 0;            // k-epsilon: [m]; 0: 0.07 x domain.width
+};
+
+// What the keys imply, derived by the reader and checked there with the keys they come from.
+struct DerivedConfig {
+  std::vector<Shape> shapes;     // one per particles entry
+  double insertion_bottom = 0;   // the z range of inserted centres as used [m]
+  double insertion_top = 0;
+  TimeStepBounds time_step;      // at the impact speed of a fall from insertion_top
+  double dt = 0;                 // the DEM time step [s]: time.dt, or safety_factor x the bound
+  double h_max = 0;              // the van der Waals upper cut-off [m]; 0 without cohesion
+  double gas_dt = 0;             // dem_steps_per_gas_step x dt [s]; 0 without gas
+  double probe_height = 0;       // the pressure drop's upper plane [m]; 0 without gas
 };
 
 struct CaseConfig {
@@ -119,6 +139,7 @@ struct CaseConfig {
   GuardConfig guard;
   CohesionConfig cohesion;
   GasConfig gas;
+  DerivedConfig derived;
   std::string source_text;  // the file's bytes, for the provenance hash
 };
 

@@ -23,6 +23,9 @@
 #include <vector>
 
 #include "core/shape.hpp"
+#include "core/time_step.hpp"
+#include "kernels/laws/van_der_waals.hpp"
+#include "kernels/setup/particle_insertion.hpp"
 
 namespace fluidize {
 namespace {
@@ -149,20 +152,24 @@ bool is_yaml_non_finite(std::string s) {
   return s == ".inf" || s == "+.inf" || s == "-.inf" || s == ".nan";
 }
 
-// One YAML value with the key path that names it in messages.
+// One YAML value with the key path that names it in messages. A required key that is absent
+// reads as an absent Field: its reads give zeros and never fail, since the missing key is
+// reported once every key of the file has been checked (ReadContext).
 class Field {
  public:
-  Field(const std::string& source, std::string path, YAML::Node node)
-      : source_(&source), path_(std::move(path)), node_(std::move(node)) {}
+  Field(const std::string& source, std::string path, YAML::Node node, bool absent = false)
+      : source_(&source), path_(std::move(path)), node_(std::move(node)), absent_(absent) {}
 
   const std::string& path() const { return path_; }
   const YAML::Node& node() const { return node_; }
+  bool absent() const { return absent_; }
 
   [[noreturn]] void fail(const std::string& reason) const {
     throw CaseFileError(*source_ + ": " + path_ + ": " + reason);
   }
 
   double number(const Range& range) const {
+    if (absent_) return 0;
     const std::string& s = plain_scalar("a number");
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
@@ -176,6 +183,7 @@ class Field {
   }
 
   long long integer(long long lo, long long hi) const {
+    if (absent_) return lo;
     const std::string& s = plain_scalar("an integer");
     char* end = nullptr;
     // Out of range, strtoll saturates at LLONG_MIN/MAX, which the bounds below then reject.
@@ -220,6 +228,7 @@ class Field {
   }
 
   std::vector<double> numbers(const Range& each, std::size_t at_least) const {
+    if (absent_) return std::vector<double>(at_least, 0.0);
     if (!node_.IsSequence() || node_.size() < at_least)
       fail("expected a list of at least " + std::to_string(at_least) + " numbers, got " +
            (node_.IsSequence() ? "a list of " + std::to_string(node_.size()) + " items" : describe_node(node_)));
@@ -230,6 +239,7 @@ class Field {
   }
 
   Vec3 vec3(const Range& each) const {
+    if (absent_) return {};
     if (!node_.IsSequence() || node_.size() != 3) {
       const std::string got =
           node_.IsSequence() ? "a list of " + std::to_string(node_.size()) + " items" : describe_node(node_);
@@ -261,16 +271,32 @@ class Field {
   const std::string* source_;
   std::string path_;
   YAML::Node node_;
+  bool absent_ = false;
 };
 
 // ---------------------------------------------------------------- one map of keys
 
-// A YAML map whose keys are checked against the known ones before anything is read, so a
-// misspelt key is reported as such rather than as a missing one.
+// One file's reading: its name for messages, and the first required key found missing. That one
+// is reported after every section's keys have been checked, so that a misspelt key is reported as
+// misspelt rather than as the key it was meant to be, missing.
+struct ReadContext {
+  std::string source;
+  std::string first_missing;  // "<source>: <path>: required key missing (...)", or empty
+};
+
+template <class E>
+struct Choice {
+  const char* word;
+  E value;
+  const char* meaning = nullptr;  // shown in the error message: "a (meaning), b or c"
+};
+
+// A YAML map of keys. The keys it knows are the ones its reader reads: each read names its key,
+// and check_keys(), after the reads, reports any other key as unknown (with the closest known one).
 class Section {
  public:
-  Section(const std::string& source, std::string path, const YAML::Node& node, std::vector<std::string> keys)
-      : source_(&source), path_(std::move(path)), keys_(std::move(keys)) {
+  Section(ReadContext& context, std::string path, const YAML::Node& node)
+      : context_(&context), path_(std::move(path)) {
     if (!node.IsDefined() || node.IsNull()) return;  // absent or empty: all defaults
     if (!node.IsMap()) fail_here("expected a map of keys, got " + describe_node(node));
     for (const auto& entry : node) {
@@ -280,47 +306,54 @@ class Section {
       const std::string key = key_node.Scalar();
       for (const auto& seen : entries_) {
         if (seen.first == key) {
-          throw CaseFileError(*source_ + ": " + path_of(key) + ": duplicate key (first given on line " +
+          throw CaseFileError(source() + ": " + path_of(key) + ": duplicate key (first given on line " +
                               std::to_string(seen.second.first.Mark().line + 1) + ")");
         }
-      }
-      if (std::find(keys_.begin(), keys_.end(), key) == keys_.end()) {
-        const std::string guess = closest_key(key, keys_);
-        const std::string hint =
-            guess.empty() ? "known keys: " + joined(keys_) : "did you mean '" + guess + "'?";
-        throw CaseFileError(*source_ + ": " + path_of(key) + ": unknown key (" + hint + ")");
       }
       entries_.emplace_back(key, std::make_pair(key_node, YAML::Node(entry.second)));
     }
   }
 
+  const std::string& source() const { return context_->source; }
+  ReadContext& context() const { return *context_; }
   std::string path_of(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
   std::optional<Field> get(const std::string& key) const {
-    if (std::find(keys_.begin(), keys_.end(), key) == keys_.end()) {
-      throw std::logic_error("case_file.cpp reads '" + path_of(key) + "' without listing it as a known key");
-    }
+    if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.push_back(key);
     for (const auto& e : entries_) {
-      if (e.first == key) return Field(*source_, path_of(key), e.second.second);
+      if (e.first == key) return Field(source(), path_of(key), e.second.second);
     }
     return std::nullopt;
   }
 
   bool has(const std::string& key) const { return get(key).has_value(); }
 
+  // An absent required key is recorded and reads as an absent Field (see ReadContext).
   Field require(const std::string& key, const std::string& hint = "") const {
-    auto f = get(key);
-    if (!f) fail(key, "required key missing" + (hint.empty() ? "" : " (" + hint + ")"));
-    return *f;
+    if (auto f = get(key)) return *f;
+    if (context_->first_missing.empty())
+      context_->first_missing =
+          source() + ": " + path_of(key) + ": required key missing" + (hint.empty() ? "" : " (" + hint + ")");
+    return Field(source(), path_of(key), YAML::Node(), true);
   }
 
-  Section child(const std::string& key, std::vector<std::string> keys) const {
+  Section child(const std::string& key) const {
     auto f = get(key);
-    return Section(*source_, path_of(key), f ? f->node() : YAML::Node(), std::move(keys));
+    return Section(*context_, path_of(key), f ? f->node() : YAML::Node());
+  }
+
+  // Every key given must be one the reader read.
+  void check_keys() const {
+    for (const auto& e : entries_) {
+      if (std::find(known_.begin(), known_.end(), e.first) != known_.end()) continue;
+      const std::string guess = closest_key(e.first, known_);
+      const std::string hint = guess.empty() ? "known keys: " + joined(known_) : "did you mean '" + guess + "'?";
+      throw CaseFileError(source() + ": " + path_of(e.first) + ": unknown key (" + hint + ")");
+    }
   }
 
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
-    throw CaseFileError(*source_ + ": " + path_of(key) + ": " + reason);
+    throw CaseFileError(source() + ": " + path_of(key) + ": " + reason);
   }
 
   // Each read leaves `out` (holding the default) alone when the key is absent.
@@ -339,42 +372,57 @@ class Section {
     if (f) out = f->flag();
     return f.has_value();
   }
-  // A word from a fixed list; each choice may carry a short meaning for the error message
-  // ("must be a (meaning), b or c, got 'x'").
-  struct Choice {
-    const char* word;
-    const char* meaning = nullptr;
-  };
-  bool read_choice(const std::string& key, std::string& out, std::initializer_list<Choice> choices) const {
+  // A word from a fixed list ("must be a (meaning), b or c, got 'x'").
+  template <class E, std::size_t N>
+  bool read_choice(const std::string& key, E& out, const Choice<E> (&choices)[N]) const {
     auto f = get(key);
     if (!f) return false;
     const std::string word = f->text();
     std::string listed;
-    std::size_t k = 0;
-    for (const Choice& c : choices) {
-      if (word == c.word) {
-        out = word;
+    for (std::size_t k = 0; k < N; ++k) {
+      if (word == choices[k].word) {
+        out = choices[k].value;
         return true;
       }
-      listed += (k == 0 ? "" : (k + 1 == choices.size() ? " or " : ", ")) + std::string(c.word) +
-                (c.meaning ? std::string(" (") + c.meaning + ")" : "");
-      ++k;
+      listed += (k == 0 ? "" : (k + 1 == N ? " or " : ", ")) + std::string(choices[k].word) +
+                (choices[k].meaning ? std::string(" (") + choices[k].meaning + ")" : "");
     }
     fail(key, "must be " + listed + ", got '" + word + "'");
   }
 
  private:
   [[noreturn]] void fail_here(const std::string& reason) const {
-    throw CaseFileError(*source_ + ": " + (path_.empty() ? "(top level)" : path_) + ": " + reason);
+    throw CaseFileError(source() + ": " + (path_.empty() ? "(top level)" : path_) + ": " + reason);
   }
 
-  const std::string* source_;
+  ReadContext* context_;
   std::string path_;
-  std::vector<std::string> keys_;
+  mutable std::vector<std::string> known_;
   std::vector<std::pair<std::string, std::pair<YAML::Node, YAML::Node>>> entries_;
 };
 
+// The words of each choice, for reading and for naming a choice in outputs.
+const Choice<ContactNormal> contact_normals[] = {{"minimum_translation", ContactNormal::minimum_translation},
+                                                 {"geometric_potential", ContactNormal::geometric_potential}};
+const Choice<DragLaw> drag_laws[] = {{"hoelzer_sommerfeld", DragLaw::hoelzer_sommerfeld},
+                                     {"di_felice", DragLaw::di_felice},
+                                     {"ergun_wen_yu", DragLaw::ergun_wen_yu}};
+const Choice<GasStart> gas_starts[] = {
+    {"after_settling", GasStart::after_settling, "the seed's protocol: pour, settle, then gas"},
+    {"immediately", GasStart::immediately}};
+const Choice<GasTurbulence> gas_turbulences[] = {
+    {"laminar", GasTurbulence::laminar, "the gas viscosity"},
+    {"k_epsilon", GasTurbulence::k_epsilon, "the seed's effective viscosity"}};
+
+template <class E, std::size_t N>
+std::string word_of(E value, const Choice<E> (&choices)[N]) {
+  for (const Choice<E>& c : choices)
+    if (c.value == value) return c.word;
+  return "?";
+}
+
 // ---------------------------------------------------------------- the sections
+// Each reader reads its keys, then checks that no other key was given.
 
 ParticleKindConfig read_particle_kind(const Section& s) {
   ParticleKindConfig k;
@@ -383,7 +431,9 @@ ParticleKindConfig read_particle_kind(const Section& s) {
   const bool has_diameter = s.read("diameter", k.diameter, positive());
   const bool has_aspect_ratio =
       s.read("aspect_ratio", k.aspect_ratio, between(kMinAspectRatio, kMaxAspectRatio));
-  if (auto axes = s.get("semi_axes")) {
+  const auto axes = s.get("semi_axes");
+  s.check_keys();
+  if (axes) {
     if (has_diameter || has_aspect_ratio) {
       s.fail("semi_axes", "give either semi_axes or diameter (with aspect_ratio), not both");
     }
@@ -404,8 +454,9 @@ ParticleKindConfig read_particle_kind(const Section& s) {
   return k;
 }
 
-std::vector<ParticleKindConfig> read_particles(const std::string& source, const Section& top) {
+std::vector<ParticleKindConfig> read_particles(const Section& top) {
   const Field list = top.require("particles", "a list of particle kinds");
+  if (list.absent()) return {};
   const YAML::Node& node = list.node();
   if (node.IsNull() || (node.IsSequence() && node.size() == 0))
     list.fail("must list at least one particle kind");
@@ -415,9 +466,7 @@ std::vector<ParticleKindConfig> read_particles(const std::string& source, const 
   std::vector<ParticleKindConfig> kinds;
   long long total = 0;
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const Section s(source, list.path() + "[" + std::to_string(i) + "]", node[i],
-                    {"count", "diameter", "aspect_ratio", "semi_axes", "density"});
-    kinds.push_back(read_particle_kind(s));
+    kinds.push_back(read_particle_kind(Section(top.context(), list.path() + "[" + std::to_string(i) + "]", node[i])));
     total += kinds.back().count;
   }
   if (total > kMaxTotalParticles) {
@@ -436,18 +485,20 @@ Material read_material(const Section& s) {
   s.read("normal_damping", m.normal_damping, between(0, 1));
   s.read("tangential_damping", m.tangential_damping, between(0, 1));
   s.read("hamaker_constant", m.hamaker_constant, non_negative());
+  s.check_keys();
   return m;
 }
 
 DomainConfig read_domain(const Section& top) {
-  if (!top.has("domain")) top.fail("domain", "required key missing (needs width, thickness and height)");
-  const Section s = top.child("domain", {"width", "thickness", "height", "periodic_y", "lid"});
+  top.require("domain", "needs width, thickness and height");
+  const Section s = top.child("domain");
   DomainConfig d;
   d.width = s.require("width").number(positive());
   d.thickness = s.require("thickness").number(positive());
   d.height = s.require("height").number(positive());
   s.read("periodic_y", d.periodic_y);
   s.read("lid", d.lid);
+  s.check_keys();
   return d;
 }
 
@@ -457,6 +508,7 @@ InsertionConfig read_insertion(const Section& s) {
   s.read("region_top", c.region_top, non_negative());
   s.read("initial_speed", c.initial_speed, non_negative());
   s.read("max_attempts_per_particle", c.max_attempts_per_particle, 1, std::numeric_limits<int>::max());
+  s.check_keys();
   return c;
 }
 
@@ -467,16 +519,18 @@ SettleConfig read_settle(const Section& s) {
   s.read("max_velocity", c.max_velocity, non_negative());
   s.read("min_time", c.min_time, non_negative());
   s.read("check_interval", c.check_interval, non_negative());
+  s.check_keys();
   return c;
 }
 
 TimeConfig read_time(const Section& top) {
-  if (!top.has("time")) top.fail("time", "required key missing (needs end_time)");
-  const Section s = top.child("time", {"dt", "safety_factor", "end_time"});
+  top.require("time", "needs end_time");
+  const Section s = top.child("time");
   TimeConfig t;
   if (auto dt = s.get("dt")) t.dt = dt->number(positive());
   s.read("safety_factor", t.safety_factor, above_up_to(0, 1));
   t.end_time = s.require("end_time").number(positive());
+  s.check_keys();
   return t;
 }
 
@@ -486,17 +540,19 @@ OutputConfig read_output(const Section& s) {
   s.read("timeseries_interval", o.timeseries_interval, non_negative());
   s.read("checkpoint_interval", o.checkpoint_interval, non_negative());
   s.read("progress_interval", o.progress_interval, non_negative());
+  s.check_keys();
   return o;
 }
 
 // The van der Waals cut-offs. h_max is either given or derived from cutoff_weight_fraction (by
-// apps/case_setup.cpp, which knows the particle weights), never both.
+// derive_case, from the particle weights), never both.
 CohesionConfig read_cohesion(const Section& s) {
   CohesionConfig c;
   s.read("h_min", c.h_min, positive());
   if (auto f = s.get("h_max")) c.h_max = f->number(positive());
   const bool has_fraction = s.read("cutoff_weight_fraction", c.cutoff_weight_fraction, above_up_to(0, 1));
   s.read("walls", c.walls);
+  s.check_keys();
   if (c.h_max && has_fraction) {
     s.fail("cutoff_weight_fraction", "give either h_max or cutoff_weight_fraction (which derives h_max), not both");
   }
@@ -507,34 +563,39 @@ CohesionConfig read_cohesion(const Section& s) {
   return c;
 }
 
+void read_sweep(const Section& sweep, GasConfig& g) {
+  g.sweep_velocities = sweep.require("velocities", "the superficial velocities [m/s], in order").numbers(non_negative(), 1);
+  const Field hold = sweep.require("hold_time", "gas time each velocity is held [s], one for all or a list");
+  sweep.check_keys();
+  if (hold.node().IsSequence()) {
+    g.sweep_hold_times = hold.numbers(positive(), 1);
+    if (g.sweep_hold_times.size() != g.sweep_velocities.size())
+      sweep.fail("hold_time", "lists " + std::to_string(g.sweep_hold_times.size()) + " times for " +
+                                  std::to_string(g.sweep_velocities.size()) + " velocities");
+  } else {
+    g.sweep_hold_times.assign(g.sweep_velocities.size(), hold.number(positive()));
+  }
+}
+
 // The gas grid is given as cells: [nx, ny, nz]; each must be a whole number.
-GasConfig read_gas(const Section& s, bool present) {
+GasConfig read_gas(const Section& top) {
   GasConfig g;
-  g.enabled = present;
+  g.enabled = top.has("gas");
+  const Section s = top.child("gas");
   s.read("density", g.density, positive());
   s.read("viscosity", g.viscosity, positive());
-  s.read("superficial_velocity", g.superficial_velocity, non_negative());
+  const bool has_velocity = s.read("superficial_velocity", g.superficial_velocity, non_negative());
   if (s.has("sweep")) {
-    const Section sweep = s.child("sweep", {"velocities", "hold_time"});
-    g.sweep_velocities = sweep.require("velocities", "the superficial velocities [m/s], in order").numbers(non_negative(), 1);
-    const Field hold = sweep.require("hold_time", "gas time each velocity is held [s], one for all or a list");
-    if (hold.node().IsSequence()) {
-      g.sweep_hold_times = hold.numbers(positive(), 1);
-      if (g.sweep_hold_times.size() != g.sweep_velocities.size())
-        sweep.fail("hold_time", "lists " + std::to_string(g.sweep_hold_times.size()) + " times for " +
-                                    std::to_string(g.sweep_velocities.size()) + " velocities");
-    } else {
-      g.sweep_hold_times.assign(g.sweep_velocities.size(), hold.number(positive()));
-    }
-    if (s.has("superficial_velocity"))
+    read_sweep(s.child("sweep"), g);
+    if (has_velocity)
       s.fail("superficial_velocity", "give either superficial_velocity or a sweep (whose first velocity it is), not both");
     g.superficial_velocity = g.sweep_velocities.front();
   }
-  if (present) {
+  if (g.enabled) {
     const Field cells = s.require("cells", "[nx, ny, nz]: cells across width, thickness and height");
     const Vec3 n = cells.vec3(between(1, 1e6));
     const auto whole = [&](double v, const char* axis, int least) {
-      if (v != std::floor(v) || v < least)
+      if (!cells.absent() && (v != std::floor(v) || v < least))
         s.fail("cells", std::string("the ") + axis + " count must be a whole number >= " + std::to_string(least) +
                             ", got " + format_number(v));
       return static_cast<int>(v);
@@ -544,52 +605,52 @@ GasConfig read_gas(const Section& s, bool present) {
     g.cells_z = whole(n.z, "z (height)", 2);
   }
   s.read("dem_steps_per_gas_step", g.dem_steps_per_gas_step, 1, 100000);
-  s.read_choice("drag_law", g.drag_law, {{"hoelzer_sommerfeld"}, {"di_felice"}, {"ergun_wen_yu"}});
-  s.read_choice("start", g.start,
-                {{"after_settling", "the seed's protocol: pour, settle, then gas"}, {"immediately"}});
+  s.read_choice("drag_law", g.drag_law, drag_laws);
+  s.read_choice("start", g.start, gas_starts);
   s.read("probe_height", g.probe_height, non_negative());
   s.read("pressure_tolerance", g.pressure_tolerance, strictly_between(0, 1e-3));
-  s.read_choice("turbulence", g.turbulence,
-                {{"laminar", "the gas viscosity"}, {"k_epsilon", "the seed's effective viscosity"}});
+  s.read_choice("turbulence", g.turbulence, gas_turbulences);
   const bool has_intensity = s.read("inlet_turbulence_intensity", g.inlet_turbulence_intensity, above_up_to(0, 1));
   const bool has_length = s.read("inlet_length_scale", g.inlet_length_scale, positive());
-  if ((has_intensity || has_length) && g.turbulence != "k_epsilon")
+  s.check_keys();
+  if ((has_intensity || has_length) && g.turbulence != GasTurbulence::k_epsilon)
     s.fail(has_intensity ? "inlet_turbulence_intensity" : "inlet_length_scale",
            "only applies with gas.turbulence: k_epsilon (the case is laminar)");
   return g;
 }
 
-CaseConfig read_case(const std::string& source, const YAML::Node& root) {
-  const Section top(source, "", root,
-                    {"name", "seed", "particles", "material", "domain", "gravity", "insertion", "settle",
-                     "time", "output", "neighbor", "contact", "guard", "cohesion", "gas"});
+CaseConfig read_case(ReadContext& context, const YAML::Node& root) {
+  const Section top(context, "", root);
   CaseConfig c;
   if (auto f = top.get("name")) c.name = f->text();
   if (auto f = top.get("seed")) c.seed = f->unsigned_integer();
-  c.particles = read_particles(source, top);
-  c.material =
-      read_material(top.child("material", {"youngs_modulus", "poisson_ratio", "friction", "rolling_friction",
-                                           "normal_damping", "tangential_damping", "hamaker_constant"}));
+  c.particles = read_particles(top);
+  c.material = read_material(top.child("material"));
   c.domain = read_domain(top);
   if (auto f = top.get("gravity")) c.gravity = f->vec3(any_number());
-  c.insertion = read_insertion(
-      top.child("insertion", {"region_bottom", "region_top", "initial_speed", "max_attempts_per_particle"}));
-  c.settle = read_settle(top.child(
-      "settle", {"enabled", "max_kinetic_energy_per_weight", "max_velocity", "min_time", "check_interval"}));
+  c.insertion = read_insertion(top.child("insertion"));
+  c.settle = read_settle(top.child("settle"));
   c.time = read_time(top);
-  c.output = read_output(top.child(
-      "output", {"snapshot_interval", "timeseries_interval", "checkpoint_interval", "progress_interval"}));
-  top.child("neighbor", {"skin"}).read("skin", c.neighbor.skin, above_up_to(0, 1));
-  top.child("contact", {"normal"})
-      .read_choice("normal", c.contact.normal, {{"minimum_translation"}, {"geometric_potential"}});
-  top.child("guard", {"max_overlap_fraction"})
-      .read("max_overlap_fraction", c.guard.max_overlap_fraction, above_up_to(0, 1));
-  c.cohesion =
-      read_cohesion(top.child("cohesion", {"h_min", "h_max", "cutoff_weight_fraction", "walls"}));
-  c.gas = read_gas(top.child("gas", {"density", "viscosity", "superficial_velocity", "cells", "dem_steps_per_gas_step",
-                                     "drag_law", "start", "probe_height", "pressure_tolerance", "turbulence", "sweep",
-                                     "inlet_turbulence_intensity", "inlet_length_scale"}),
-                   top.has("gas"));
+  c.output = read_output(top.child("output"));
+  {
+    const Section s = top.child("neighbor");
+    s.read("skin", c.neighbor.skin, above_up_to(0, 1));
+    s.check_keys();
+  }
+  {
+    const Section s = top.child("contact");
+    s.read_choice("normal", c.contact.normal, contact_normals);
+    s.check_keys();
+  }
+  {
+    const Section s = top.child("guard");
+    s.read("max_overlap_fraction", c.guard.max_overlap_fraction, above_up_to(0, 1));
+    s.check_keys();
+  }
+  c.cohesion = read_cohesion(top.child("cohesion"));
+  c.gas = read_gas(top);
+  top.check_keys();
+  if (!context.first_missing.empty()) throw CaseFileError(context.first_missing);
   return c;
 }
 
@@ -710,6 +771,114 @@ void check_combinations(const std::string& source, const CaseConfig& c) {
   }
 }
 
+// ---------------------------------------------------------------- what the keys imply
+
+// The cut-offs of the cohesion section: h_max as given, or where the force between two spheres of
+// the lightest particle's size falls to cutoff_weight_fraction of that particle's weight (never
+// beyond 100 h_min in weightlessness), held to the bound a given one has: a tenth of the
+// thinnest semi-axis.
+double derive_h_max(const std::string& source, const CaseConfig& c, const std::vector<Shape>& shapes) {
+  if (c.material.hamaker_constant <= 0) return 0;
+  if (c.cohesion.h_max) return *c.cohesion.h_max;
+  const Shape* lightest = &shapes.front();
+  double thinnest = kInf;
+  for (const Shape& s : shapes) {
+    if (s.mass < lightest->mass) lightest = &s;
+    thinnest = std::min({thinnest, s.semi_axes.x, s.semi_axes.y, s.semi_axes.z});
+  }
+  const double h_min = c.cohesion.h_min;
+  const double weight = lightest->mass * norm(c.gravity);
+  double h_max = weight > 0 ? default_vdw_cutoff(c.material.hamaker_constant, 0.5 * lightest->equivalent_diameter,
+                                                 weight, c.cohesion.cutoff_weight_fraction, h_min)
+                            : 100 * h_min;
+  h_max = std::max(h_max, 2 * h_min);
+  if (h_max > 0.1 * thinnest) {
+    fail_at(source, "cohesion.cutoff_weight_fraction",
+            "derives h_max = " + format_number(h_max) + " m, above 0.1 x the smallest particle semi-axis (" +
+                format_number(0.1 * thinnest) +
+                " m) where the van der Waals law holds; use a larger fraction or give cohesion.h_max");
+  }
+  return h_max;
+}
+
+// The gas step K dt against the explicit terms' limits: viscosity nu dt sum(2/h^2) <= 1/2 and
+// advection U/eps dt / h <= 1/2 with eps = 0.3 (a dense bed's interstitial speed); the drag is
+// implicit and sets no limit. Each sweep level must last two gas steps.
+void check_gas_step(const std::string& source, const CaseConfig& c, double dt, double gas_dt) {
+  const GasConfig& g = c.gas;
+  const double hx = c.domain.width / g.cells_x, hy = c.domain.thickness / g.cells_y, hz = c.domain.height / g.cells_z;
+  const double nu = g.viscosity / g.density;
+  double inverse_h2 = 1 / (hx * hx) + 1 / (hz * hz);
+  if (g.cells_y > 1) inverse_h2 += 1 / (hy * hy);
+  const double viscous_limit = 0.25 / (nu * inverse_h2);
+  const double h_min = std::min(hx, hz);
+  double fastest = g.superficial_velocity;
+  for (double v : g.sweep_velocities) fastest = std::max(fastest, v);
+  const double advective_limit = fastest > 0 ? 0.5 * h_min * 0.3 / fastest : kInf;
+  const double limit = std::min(viscous_limit, advective_limit);
+  if (gas_dt > limit) {
+    std::ostringstream os;
+    os << "the gas step " << g.dem_steps_per_gas_step << " x dt = " << gas_dt << " s exceeds the stable bound "
+       << limit << " s (viscous " << viscous_limit << " s, advective " << advective_limit
+       << " s at U / 0.3); use at most " << std::max(1LL, static_cast<long long>(limit / dt))
+       << " DEM steps per gas step";
+    fail_at(source, "gas.dem_steps_per_gas_step", os.str());
+  }
+  for (double hold : g.sweep_hold_times)
+    if (hold < 2 * gas_dt) {
+      std::ostringstream os;
+      os << hold << " s is shorter than two gas steps (" << 2 * gas_dt
+         << " s); each velocity must be held long enough to average over";
+      fail_at(source, "gas.sweep.hold_time", os.str());
+    }
+}
+
+// Shapes, the insertion region, the time step and its bounds (the fastest impact: a fall from the
+// top of the insertion region plus the initial speed), h_max, and the gas step.
+DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
+  DerivedConfig d;
+  std::vector<int> counts;
+  for (const ParticleKindConfig& k : c.particles) {
+    d.shapes.push_back(k.semi_axes ? make_ellipsoid(k.semi_axes->x, k.semi_axes->y, k.semi_axes->z, k.density)
+                                   : make_spheroid(k.diameter, k.aspect_ratio, k.density));
+    counts.push_back(k.count);
+  }
+  Box box;
+  box.hi = {c.domain.width, c.domain.thickness, c.domain.height};
+  box.periodic_y = c.domain.periodic_y;
+  const InsertionRegion region =
+      insertion_region(d.shapes, counts, box, c.insertion.region_bottom, c.insertion.region_top);
+  if (region.top <= region.bottom) {
+    fail_at(source, "domain.height",
+            "the region for particle centres is empty (z from " + format_number(region.bottom) + " to " +
+                format_number(region.top) + " m); increase domain.height or lower insertion.region_bottom");
+  }
+  d.insertion_bottom = region.bottom;
+  d.insertion_top = region.top;
+  const double fall = region.top - box.lo.z;
+  const double impact = std::sqrt(2 * norm(c.gravity) * std::max(fall, 0.0)) + c.insertion.initial_speed;
+  d.time_step = time_step_bounds(d.shapes, c.material, impact);
+  if (c.time.dt) {
+    if (*c.time.dt > d.time_step.max_dt) {
+      std::ostringstream os;
+      os << *c.time.dt << " s is above the safe bound " << d.time_step.max_dt << " s (half of min(Rayleigh time "
+         << d.time_step.rayleigh_time << " s, Hertz time/5 " << d.time_step.hertz_time / 5 << " s at impact speed "
+         << d.time_step.impact_speed << " m/s)); use a smaller dt or leave it unset";
+      fail_at(source, "time.dt", os.str());
+    }
+    d.dt = *c.time.dt;
+  } else {
+    d.dt = c.time.safety_factor * d.time_step.critical_time;
+  }
+  d.h_max = derive_h_max(source, c, d.shapes);
+  if (c.gas.enabled) {
+    d.gas_dt = c.gas.dem_steps_per_gas_step * d.dt;
+    d.probe_height = c.gas.probe_height > 0 ? c.gas.probe_height : 0.9 * c.domain.height;
+    check_gas_step(source, c, d.dt, d.gas_dt);
+  }
+  return d;
+}
+
 // ---------------------------------------------------------------- YAML text
 
 std::string line_of(const std::string& text, int line) {
@@ -815,16 +984,27 @@ YAML::Node load_single_document(const std::string& source, const std::string& te
 CaseConfig parse_case(const std::string& yaml_text, const std::string& source_name) {
   const YAML::Node root = load_single_document(source_name, yaml_text);
   CaseConfig c;
+  ReadContext context{source_name, ""};
   try {
-    c = read_case(source_name, root);
+    c = read_case(context, root);
   } catch (const YAML::Exception& e) {
     // Only reached through a yaml-cpp quirk: reported, never a crash.
     fail_at(source_name, syntax_error_where(e.mark), "YAML error: " + e.msg);
   }
-  check_combinations(source_name, c);
+  complete_case(c, source_name);
   c.source_text = yaml_text;
   return c;
 }
+
+void complete_case(CaseConfig& c, const std::string& source_name) {
+  check_combinations(source_name, c);
+  c.derived = derive_case(source_name, c);
+}
+
+std::string choice_name(ContactNormal v) { return word_of(v, contact_normals); }
+std::string choice_name(DragLaw v) { return word_of(v, drag_laws); }
+std::string choice_name(GasStart v) { return word_of(v, gas_starts); }
+std::string choice_name(GasTurbulence v) { return word_of(v, gas_turbulences); }
 
 CaseConfig load_case_file(const std::string& path) {
   namespace fs = std::filesystem;

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "io/case_file.hpp"
+#include "kernels/laws/van_der_waals.hpp"
 
 namespace {
 
@@ -160,7 +161,7 @@ cohesion:
   EXPECT_EQ(c.output.checkpoint_interval, 1.5);
   EXPECT_EQ(c.output.progress_interval, 7);
   EXPECT_EQ(c.neighbor.skin, 0.25);
-  EXPECT_EQ(c.contact.normal, "minimum_translation");
+  EXPECT_EQ(c.contact.normal, fluidize::ContactNormal::minimum_translation);
   EXPECT_EQ(c.guard.max_overlap_fraction, 0.02);
   EXPECT_EQ(c.cohesion.h_min, 2.0e-9);
   ASSERT_TRUE(c.cohesion.h_max.has_value());
@@ -206,7 +207,7 @@ TEST(CaseFile, DefaultsFillWhatIsNotGiven) {
   EXPECT_EQ(c.output.checkpoint_interval, d.output.checkpoint_interval);
   EXPECT_EQ(c.output.progress_interval, d.output.progress_interval);
   EXPECT_EQ(c.neighbor.skin, d.neighbor.skin);
-  EXPECT_EQ(c.contact.normal, "geometric_potential");
+  EXPECT_EQ(c.contact.normal, fluidize::ContactNormal::geometric_potential);
   EXPECT_EQ(c.guard.max_overlap_fraction, d.guard.max_overlap_fraction);
   EXPECT_EQ(c.cohesion.h_min, 1e-9);  // the seed's
   EXPECT_FALSE(c.cohesion.h_max.has_value());
@@ -535,8 +536,8 @@ TEST(CaseFile, GasSectionIsReadAndChecked) {
   EXPECT_EQ(c.gas.cells_y, 1);
   EXPECT_EQ(c.gas.cells_z, 40);
   EXPECT_EQ(c.gas.superficial_velocity, 0.5);
-  EXPECT_EQ(c.gas.drag_law, "ergun_wen_yu");
-  EXPECT_EQ(c.gas.start, "immediately");
+  EXPECT_EQ(c.gas.drag_law, fluidize::DragLaw::ergun_wen_yu);
+  EXPECT_EQ(c.gas.start, fluidize::GasStart::immediately);
   EXPECT_FALSE(parse_case(kMinimal, "x").gas.enabled);
 
   EXPECT_ERROR(kMinimal + "gas:\n  superficial_velocity: 0.5\n",
@@ -587,10 +588,10 @@ TEST(CaseFile, GasSweepIsReadAndChecked) {
 
 TEST(CaseFile, GasTurbulenceKeysAreReadAndChecked) {
   const std::string gas = kMinimal + "gas:\n  cells: [4, 1, 40]\n  superficial_velocity: 0.5\n";
-  EXPECT_EQ(parse_case(gas, "x").gas.turbulence, "laminar");
+  EXPECT_EQ(parse_case(gas, "x").gas.turbulence, fluidize::GasTurbulence::laminar);
   const CaseConfig c = parse_case(
       gas + "  turbulence: k_epsilon\n  inlet_turbulence_intensity: 0.1\n  inlet_length_scale: 0.002\n", "x");
-  EXPECT_EQ(c.gas.turbulence, "k_epsilon");
+  EXPECT_EQ(c.gas.turbulence, fluidize::GasTurbulence::k_epsilon);
   EXPECT_EQ(c.gas.inlet_turbulence_intensity, 0.1);
   EXPECT_EQ(c.gas.inlet_length_scale, 0.002);
   EXPECT_ERROR(gas + "  turbulence: les\n",
@@ -606,6 +607,62 @@ TEST(CaseFile, GasTurbulenceKeysAreReadAndChecked) {
 }
 
 // Every prefix of a full file either parses or is a CaseFileError: no crash, no other exception.
+// The reader derives what the keys imply, so the solver's set-up checks nothing: the shapes, the
+// insertion region, the time step from the Rayleigh and Hertz bounds at the fall's impact speed,
+// the van der Waals cut-off and the gas step.
+TEST(CaseFile, TheReaderDerivesTimeStepCutoffAndGasStep) {
+  const std::string gas = kMinimal + "material:\n  hamaker_constant: 2.1e-21\ngas:\n  cells: [4, 1, 40]\n";
+  const CaseConfig c = parse_case(gas, "x");
+  const fluidize::DerivedConfig& d = c.derived;
+  ASSERT_EQ(d.shapes.size(), 1u);
+  EXPECT_DOUBLE_EQ(d.shapes[0].equivalent_diameter, 1e-3);
+  EXPECT_DOUBLE_EQ(d.shapes[0].aspect_ratio, 2);
+  // region_bottom 0 is raised to a bounding radius above the floor; the automatic top holds the
+  // particles at a solid fraction of 0.2 over the 20 x 6 mm footprint.
+  EXPECT_DOUBLE_EQ(d.insertion_bottom, d.shapes[0].bounding_radius);
+  EXPECT_NEAR(d.insertion_top - d.insertion_bottom, 100 * d.shapes[0].volume / (0.2 * 0.02 * 0.006), 1e-12);
+  EXPECT_NEAR(d.time_step.impact_speed, std::sqrt(2 * 9.81 * d.insertion_top), 1e-12);
+  EXPECT_EQ(d.time_step.critical_time, std::min(d.time_step.rayleigh_time, d.time_step.hertz_time / 5));
+  EXPECT_DOUBLE_EQ(d.dt, 0.2 * d.time_step.critical_time);
+  // For 1 mm particles the force is below 1 % of the weight from 2 h_min on: h_max = 2 h_min.
+  EXPECT_DOUBLE_EQ(d.h_max, 2e-9);
+  EXPECT_DOUBLE_EQ(d.gas_dt, 50 * d.dt);
+  EXPECT_DOUBLE_EQ(d.probe_height, 0.9 * 0.2);
+  // For 50 um ones, where the sphere-sphere force of the particle's size falls to 1 % of its weight.
+  const CaseConfig fine = parse_case(with("    diameter: 1.0e-3\n", "    diameter: 50.0e-6\n", gas), "x");
+  const double weight = fine.derived.shapes[0].mass * 9.81;
+  EXPECT_DOUBLE_EQ(fine.derived.h_max, fluidize::default_vdw_cutoff(2.1e-21, 25e-6, weight, 0.01, 1e-9));
+  EXPECT_GT(fine.derived.h_max, 1e-8);
+  const CaseConfig dry = parse_case(with("  end_time: 0.5\n", "  end_time: 0.5\n  dt: 1e-7\n"), "x");
+  EXPECT_EQ(dry.derived.dt, 1e-7);
+  EXPECT_EQ(dry.derived.h_max, 0);  // no cohesion
+  EXPECT_EQ(dry.derived.gas_dt, 0);
+}
+
+TEST(CaseFile, DerivedQuantitiesAreCheckedNamingTheirKey) {
+  EXPECT_ERROR_HAS(with("  end_time: 0.5\n", "  end_time: 0.5\n  dt: 1e-4\n"),
+                   "case.yaml: time.dt: 0.0001 s is above the safe bound");
+  EXPECT_ERROR_HAS(kMinimal + "gas:\n  cells: [4, 1, 40]\n  superficial_velocity: 0.5\n  dem_steps_per_gas_step: 20000\n",
+                   "case.yaml: gas.dem_steps_per_gas_step: the gas step 20000 x dt");
+  EXPECT_ERROR_HAS(kMinimal + "gas:\n  cells: [4, 1, 40]\n  sweep:\n    velocities: [0.1]\n    hold_time: 1e-6\n",
+                   "case.yaml: gas.sweep.hold_time: 1e-06 s is shorter than two gas steps");
+  EXPECT_ERROR_HAS(kMinimal + "material:\n  hamaker_constant: 1e-10\n",
+                   "case.yaml: cohesion.cutoff_weight_fraction: derives h_max = ");
+  EXPECT_ERROR_HAS(with("  height: 0.2\n", "  height: 0.0035\n") + "insertion:\n  region_bottom: 0.0029\n",
+                   "case.yaml: domain.height: the region for particle centres is empty (z from 0.0029 to "
+                   "0.0027063 m); increase domain.height or lower insertion.region_bottom");
+}
+
+// A misspelt required key is reported as misspelt, not as the key it was meant to be, missing;
+// at the top level too, where the missing key's section is read before the top's keys are checked.
+TEST(CaseFile, MisspeltRequiredKeysAreReportedAsUnknown) {
+  EXPECT_ERROR(with("  end_time: 0.5\n", "  endtime: 0.5\n"),
+               "case.yaml: time.endtime: unknown key (did you mean 'end_time'?)");
+  EXPECT_ERROR(with("domain:\n", "domian:\n"), "case.yaml: domian: unknown key (did you mean 'domain'?)");
+  EXPECT_ERROR(with("  - count: 100\n", "  - cont: 100\n"),
+               "case.yaml: particles[0].cont: unknown key (did you mean 'count'?)");
+}
+
 TEST(CaseFile, TruncatedFilesNeverCrash) {
   const std::string text =
       kMinimal + "material:\n  friction: 0.3\ngravity: [0, 0, -9.81]\nsettle:\n  enabled: true\n";

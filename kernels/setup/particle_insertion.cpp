@@ -83,22 +83,16 @@ bool touches_a_wall(const Box& box, Vec3 c, const EllipsoidFrame& frame, double 
 InsertionResult insert_particles(const InsertionRequest& req) {
   if (req.shapes.size() != req.counts.size()) throw std::invalid_argument("insertion: shapes and counts differ in size");
   InsertionResult result;
-  double solid_volume = 0, largest = 0;
   std::vector<int> order;
+  double largest = 0;
   for (std::size_t k = 0; k < req.shapes.size(); ++k) {
-    solid_volume += req.counts[k] * req.shapes[k].volume;
-    largest = std::max(largest, req.shapes[k].bounding_radius);
     order.insert(order.end(), req.counts[k], static_cast<int>(k));
+    largest = std::max(largest, req.shapes[k].bounding_radius);
   }
   const Box& box = req.box;
-  const double footprint = (box.hi.x - box.lo.x) * box.length_y();
-  result.region_bottom = std::max(req.region_bottom, box.lo.z + largest);
-  if (req.region_top > 0) {
-    result.region_top = req.region_top;
-  } else {
-    // Random sequential insertion jams near a solid fraction of 0.38; 0.2 inserts quickly.
-    result.region_top = std::min(result.region_bottom + solid_volume / (0.2 * footprint), box.hi.z - largest);
-  }
+  const InsertionRegion region = insertion_region(req.shapes, req.counts, box, req.region_bottom, req.region_top);
+  result.region_bottom = region.bottom;
+  result.region_top = region.top;
   if (result.region_top <= result.region_bottom) {
     std::ostringstream os;
     os << "insertion: the region for particle centres is empty (z from " << result.region_bottom << " to "
