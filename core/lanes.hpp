@@ -30,7 +30,8 @@ namespace fluidize::lanes {
 #endif
 constexpr int width = FLUIDIZE_LANE_BYTES / 8;
 using Real = double __attribute__((vector_size(FLUIDIZE_LANE_BYTES)));
-using Mask = long long __attribute__((vector_size(FLUIDIZE_LANE_BYTES)));  // lane true = all bits set
+// The type GCC gives a comparison of Real lanes (long: 64 bits on x86-64); a true lane has all bits set.
+using Mask = long __attribute__((vector_size(FLUIDIZE_LANE_BYTES)));
 
 inline Real broadcast(double a) { return Real{} + a; }
 inline Real select(Mask m, Real a, Real b) { return m ? a : b; }
@@ -53,7 +54,7 @@ inline Real sqrt(Real a) {
 }
 // fabs: the sign bit cleared, so -0 and NaN come out as the scalar abs gives them.
 inline Real abs(Real a) {
-  const Mask magnitude = Mask{} + 0x7fffffffffffffffLL;
+  const Mask magnitude = Mask{} + 0x7fffffffffffffffL;
   return reinterpret_cast<Real>(reinterpret_cast<Mask>(a) & magnitude);
 }
 // The lane forms of max_with / min_with (core/kokkos_compat.hpp), with the same NaN rule.

@@ -16,24 +16,27 @@ struct SpherePair {
   double mass = 0;
 };
 
-// What a touching pair's contact law puts on its two particles.
-struct PairLoad {
-  Vec3 force_i, torque_i, torque_j;
+// What a touching pair's contact law puts on its two particles (one pair, or a lane of pairs).
+template <class V>
+struct PairLoadOf {
+  V force_i, torque_i, torque_j;
 };
+using PairLoad = PairLoadOf<Vec3>;
 
 // Hertz-Mindlin at a contact point `point` (relative to c_i; r = c_j - c_i), the relative
 // velocity of the two material points there, and the moments of the contact force about both
-// centres. `tangential` is the pair's spring, read and updated.
-KOKKOS_FORCEINLINE_FUNCTION PairLoad contact_load(const HertzMindlin& law, double overlap, double radius,
-                                                  Vec3 normal, Vec3 point, Vec3 r, double m_eff, Vec3 vi,
-                                                  Vec3 vj, Vec3 wi, Vec3 wj, Vec3& tangential, double dt) {
-  const Vec3 arm_i = point;
-  const Vec3 arm_j = point - r;
-  const Vec3 v_rel = vj + cross(wj, arm_j) - vi - cross(wi, arm_i);
-  const ContactResponse c = law.evaluate(overlap, radius, m_eff, normal, v_rel, wi - wj, tangential, dt);
+// centres. `tangential` is the pair's spring, read and updated. One pair (V = Vec3) or a lane of
+// pairs (V = lanes::Vec3, core/simd.hpp).
+template <class V, class R = simd::real_of<V>>
+KOKKOS_FORCEINLINE_FUNCTION PairLoadOf<V> contact_load(const HertzMindlin& law, R overlap, R radius, V normal,
+                                                       V point, V r, R m_eff, V vi, V vj, V wi, V wj,
+                                                       V& tangential, double dt) {
+  const V arm_i = point;
+  const V arm_j = point - r;
+  const V v_rel = vj + cross(wj, arm_j) - vi - cross(wi, arm_i);
+  const ContactResponseOf<V> c = law.evaluate(overlap, radius, m_eff, normal, v_rel, wi - wj, tangential, dt);
   tangential = c.tangential_displacement;
-  return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i,
-          cross(arm_j, -c.force_i) - c.rolling_torque_i};
+  return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i, cross(arm_j, -c.force_i) - c.rolling_torque_i};
 }
 
 // The per-pair outputs of the pair kernels, indexed by pair.
