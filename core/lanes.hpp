@@ -79,6 +79,10 @@ inline Vec3 select(Mask m, const Vec3& a, const Vec3& b) {
   return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
 
+struct Quat {
+  Real w, x, y, z;
+};
+
 // A symmetric 3x3 matrix; products keep Mat3's order of operations (core/mat3.hpp).
 struct Symmetric {
   Real xx, yy, zz, xy, xz, yz;

@@ -4,6 +4,7 @@
 // result, so it agrees with libm to rounding; libm above. libm's sincos was a twentieth of a
 // sphere step and the spheroid rotation calls it ten times per particle.
 #include "core/kokkos_compat.hpp"
+#include "core/lanes.hpp"
 
 namespace fluidize {
 
@@ -11,8 +12,8 @@ struct SinCos {
   double sin = 0, cos = 1;
 };
 
-// The Taylor polynomials for |x| < 0.1, for a double or a SIMD lane type (kernels/laws/rotation_lanes.hpp
-// uses them with the same bits). Horner in x^2 with the coefficients folded at compile time (a
+// The Taylor polynomials for |x| < 0.1, for a double or a SIMD lane type (core/simd.hpp), with
+// the same bits. Horner in x^2 with the coefficients folded at compile time (a
 // division per term would cost more than libm).
 template <class T>
 KOKKOS_INLINE_FUNCTION void small_angle_polynomials(T x, T& sin_x, T& cos_x) {
@@ -29,5 +30,22 @@ KOKKOS_INLINE_FUNCTION SinCos small_angle_sincos(double x) {
   small_angle_polynomials(x, r.sin, r.cos);
   return r;
 }
+
+// The forms a law written for both value types calls (core/simd.hpp): `small` says whether the
+// angle was within the polynomial's range. The scalar form takes libm beyond it, so it has no
+// need to clear the flag; a lane beyond it clears it (or is NaN), and the caller redoes that
+// lane's particles with the scalar form.
+KOKKOS_INLINE_FUNCTION SinCos small_angle_sincos(double x, bool&) { return small_angle_sincos(x); }
+#if FLUIDIZE_HOST_LANES
+struct SinCosLanes {
+  lanes::Real sin, cos;
+};
+inline SinCosLanes small_angle_sincos(lanes::Real x, lanes::Mask& small) {
+  small &= lanes::abs(x) < 0.1;
+  SinCosLanes r;
+  small_angle_polynomials(x, r.sin, r.cos);
+  return r;
+}
+#endif
 
 }  // namespace fluidize

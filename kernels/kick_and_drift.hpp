@@ -1,21 +1,52 @@
 #pragma once
 // The first half of a velocity-Verlet step for every particle: half kick of v and L, drift,
 // rotation (a uniform turn for spheres, the free-body splitting otherwise), and the shape
-// frames and angular velocity the force evaluation reads. On the host, groups of lanes::width
-// particles of one kind (all spheres or none) run in SIMD lanes with the scalar bits
-// (kernels/laws/rotation_lanes.hpp).
+// frames and angular velocity the force evaluation reads. Written once (first_half) for one
+// particle and for a lane of particles; on the host, groups of lanes::width particles of one kind
+// (all spheres or none) run in SIMD lanes, with the scalar bits.
 #include "core/domain.hpp"
 #include "core/particles.hpp"
 #include "kernels/laws/rigid_rotation.hpp"
-#include "kernels/laws/rotation_lanes.hpp"
 #include "kernels/orientation_frames.hpp"
 
 namespace fluidize {
 
 // v + dt/2 f/m, the half kick of velocity Verlet.
-KOKKOS_FORCEINLINE_FUNCTION Vec3 half_kick(Vec3 v, Vec3 f, double half_dt, double mass) {
-  const double inv_m = 1.0 / mass;
+template <class V, class R>
+KOKKOS_FORCEINLINE_FUNCTION V half_kick(V v, V f, double half_dt, R mass) {
+  const R inv_m = 1.0 / mass;
   return v + (half_dt * inv_m) * f;
+}
+
+template <class V, class Q>
+struct FirstHalfOf {
+  V v, L, x, w;  // x before the periodic wrap
+  Q q;
+};
+
+// One particle (Vec3, Quat) or a lane of particles of one kind (`sphere` for all or none);
+// `small`: rigid_rotation.hpp.
+template <class V, class Q, class R, class M>
+KOKKOS_FORCEINLINE_FUNCTION FirstHalfOf<V, Q> first_half(V v, V f, V L, V torque, V x, Q q, R mass, V inertia,
+                                                         bool sphere, double dt, double half_dt, M& small) {
+  FirstHalfOf<V, Q> out;
+  out.v = half_kick(v, f, half_dt, mass);
+  out.L = L + half_dt * torque;
+  out.x = x + dt * out.v;
+  if (sphere) {
+    // Isotropic inertia: free rotation is a uniform turn about L, one rotation (and one sincos)
+    // instead of the five of the splitting. A body at rest does not turn.
+    const R l = simd::sqrt(dot(out.L, out.L));
+    const auto turning = l > 0;
+    const Q turned = hamilton_product(axis_angle((1.0 / l) * out.L, l / inertia.x * dt, small), q);
+    small = small | simd::mask_not(turning);
+    out.q = simd::select(turning, turned, q);
+  } else {
+    out.q = rotate_free(q, out.L, inertia, dt, small);
+  }
+  out.q = normalized_quaternion(out.q);
+  out.w = angular_velocity_of(out.q, out.L, inertia, sphere);
+  return out;
 }
 
 template <class MemorySpace>
@@ -34,23 +65,14 @@ struct KickAndDrift {
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     const Shape& s = table(shape(i));
-    const Vec3 vi = half_kick(load3(v, i), load3(f, i), half_dt, s.mass);
-    const Vec3 Li = load3(L, i) + half_dt * load3(torque, i);
-    store3(v, i, vi);
-    store3(L, i, Li);
-    store3(x, i, box.wrap(load3(x, i) + dt * vi));
-    Quat qi = load_quat(q, i);
-    if (is_sphere(s)) {
-      // Isotropic inertia: free rotation is a uniform turn about L, one rotation (and one
-      // sincos) instead of the five of the splitting.
-      const double l = norm(Li);
-      if (l > 0) qi = axis_angle(Li / l, l / s.inertia.x * dt) * qi;
-    } else {
-      qi = rotate_free(qi, Li, s.inertia, dt);
-    }
-    qi = normalized(qi);
-    store_quat(q, i, qi);
-    frames.store(i, qi, Li, s);
+    bool small = true;
+    const FirstHalfOf<Vec3, Quat> r = first_half(load3(v, i), load3(f, i), load3(L, i), load3(torque, i), load3(x, i),
+                                                 load_quat(q, i), s.mass, s.inertia, is_sphere(s), dt, half_dt, small);
+    store3(v, i, r.v);
+    store3(L, i, r.L);
+    store3(x, i, box.wrap(r.x));
+    store_quat(q, i, r.q);
+    frames.store_with(i, r.q, r.w, s);
   }
 
 #if FLUIDIZE_HOST_LANES
@@ -71,10 +93,9 @@ struct KickAndDrift {
 
   // Returns false, having stored nothing, where a lane's turn is beyond the polynomial.
   bool in_lanes(int begin, bool spheres) const {
-    using lanes::Real;
     lanes::Vec3 x0, v0, f0, L0, t0, inertia, semi_axes;
     lanes::Quat q0;
-    Real mass;
+    lanes::Real mass;
     for (int k = 0; k < lanes::width; ++k) {
       const int i = begin + k;
       const Shape& s = table(shape(i));
@@ -85,40 +106,20 @@ struct KickAndDrift {
       q0.w[k] = q(i, 0), q0.x[k] = q(i, 1), q0.y[k] = q(i, 2), q0.z[k] = q(i, 3);
       mass[k] = s.mass;
     }
-    const Real inverse_mass = 1.0 / mass;
-    const lanes::Vec3 vi = v0 + (half_dt * inverse_mass) * f0;
-    const lanes::Vec3 Li = L0 + half_dt * t0;
-    const lanes::Vec3 xi = x0 + dt * vi;
     lanes::Mask small = lanes::Mask{} - 1;
-    lanes::Quat qi = q0;
-    lanes::Vec3 w;
-    if (spheres) {
-      const Real l = lanes::sqrt(dot(Li, Li));
-      const lanes::Quat turned = lanes::axis_angle((1.0 / l) * Li, l / inertia.x * dt, small) * q0;
-      const lanes::Mask turning = l > 0;
-      small |= ~turning;  // a lane at rest does not turn: its polynomial is never needed
-      qi = lanes::select(turning, turned, q0);
-    } else {
-      qi = lanes::rotate_free(q0, Li, inertia, dt, small);
-    }
+    const FirstHalfOf<lanes::Vec3, lanes::Quat> r =
+        first_half(v0, f0, L0, t0, x0, q0, mass, inertia, spheres, dt, half_dt, small);
     if (lanes::any(~small)) return false;
-    qi = lanes::normalized(qi);
-    w = spheres ? (1.0 / inertia.x) * Li : lanes::angular_velocity_space(qi, Li, inertia);
-    lanes::Symmetric A, Q;
-    if (frames.store_shape_matrices) lanes::ellipsoid_frame(qi, semi_axes, A, Q);
+    lanes::Real A[6], Q[6];
+    if (frames.store_shape_matrices) frame_entries(r.q, semi_axes, A, Q);
     for (int k = 0; k < lanes::width; ++k) {
       const int i = begin + k;
-      store3(v, i, lanes::lane(vi, k));
-      store3(L, i, lanes::lane(Li, k));
-      store3(x, i, box.wrap(lanes::lane(xi, k)));
-      q(i, 0) = qi.w[k], q(i, 1) = qi.x[k], q(i, 2) = qi.y[k], q(i, 3) = qi.z[k];
-      store3(frames.angular_velocity, i, lanes::lane(w, k));
-      if (frames.store_shape_matrices) {
-        frames.A(i, 0) = A.xx[k], frames.A(i, 1) = A.yy[k], frames.A(i, 2) = A.zz[k];
-        frames.A(i, 3) = A.xy[k], frames.A(i, 4) = A.xz[k], frames.A(i, 5) = A.yz[k];
-        frames.Q(i, 0) = Q.xx[k], frames.Q(i, 1) = Q.yy[k], frames.Q(i, 2) = Q.zz[k];
-        frames.Q(i, 3) = Q.xy[k], frames.Q(i, 4) = Q.xz[k], frames.Q(i, 5) = Q.yz[k];
-      }
+      store3(v, i, lanes::lane(r.v, k));
+      store3(L, i, lanes::lane(r.L, k));
+      store3(x, i, box.wrap(lanes::lane(r.x, k)));
+      q(i, 0) = r.q.w[k], q(i, 1) = r.q.x[k], q(i, 2) = r.q.y[k], q(i, 3) = r.q.z[k];
+      store3(frames.angular_velocity, i, lanes::lane(r.w, k));
+      if (frames.store_shape_matrices) frames.store_entries(i, A, Q, k);
     }
     return true;
   }

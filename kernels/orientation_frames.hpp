@@ -18,15 +18,29 @@ struct OrientationFrames {
   bool store_shape_matrices = true;  // false: only w (closed-form spheres read no A, Q)
 
   KOKKOS_INLINE_FUNCTION void store(int i, Quat q, Vec3 angular_momentum, const Shape& s) const {
-    if (store_shape_matrices) {
-      const EllipsoidFrame f = ellipsoid_frame(q, s.semi_axes);
-      store_symmetric(A, i, f.A);
-      store_symmetric(Q, i, f.Q);
-    }
-    // Isotropic inertia: w = L / I without the two rotations (which agree to rounding).
-    store3(angular_velocity, i,
-           is_sphere(s) ? (1.0 / s.inertia.x) * angular_momentum : angular_velocity_space(q, angular_momentum, s.inertia));
+    store_with(i, q, angular_velocity_of(q, angular_momentum, s.inertia, is_sphere(s)), s);
   }
+  // The same with w already computed (kernels/kick_and_drift.hpp).
+  KOKKOS_INLINE_FUNCTION void store_with(int i, Quat q, Vec3 w, const Shape& s) const {
+    if (store_shape_matrices) {
+      double a[6], qm[6];
+      frame_entries(q, s.semi_axes, a, qm);
+      store_entries(i, a, qm, 0);
+    }
+    store3(angular_velocity, i, w);
+  }
+  // Row i of A and Q from frame_entries of one body, or of lane k of a lane of bodies.
+  template <class R>
+  KOKKOS_INLINE_FUNCTION void store_entries(int i, const R (&a)[6], const R (&qm)[6], int k) const {
+    for (int e = 0; e < 6; ++e) {
+      A(i, e) = lane_of(a[e], k);
+      Q(i, e) = lane_of(qm[e], k);
+    }
+  }
+  KOKKOS_INLINE_FUNCTION static double lane_of(double x, int) { return x; }
+#if FLUIDIZE_HOST_LANES
+  static double lane_of(lanes::Real x, int k) { return x[k]; }
+#endif
 };
 
 }  // namespace fluidize

@@ -12,17 +12,39 @@ struct EllipsoidFrame {
   Mat3 Q;  // R diag(a^2, b^2, c^2) R^T
 };
 
-// q is normalised here, so a slightly drifted quaternion still gives a rigid rotation.
-KOKKOS_INLINE_FUNCTION EllipsoidFrame ellipsoid_frame(Quat q, Vec3 semi_axes) {
-  const Mat3 R = rotation_matrix(normalized(q));
-  EllipsoidFrame e;
+// The six distinct entries (xx, yy, zz, xy, xz, yz) of A and Q, for one body or a lane of bodies,
+// summed over the axes from zero. q is normalised here, so a slightly drifted quaternion still
+// gives a rigid rotation.
+template <class Q, class V, class R>
+KOKKOS_INLINE_FUNCTION void frame_entries(const Q& q, const V& semi_axes, R (&A)[6], R (&Qm)[6]) {
+  const auto rotation = rotation_of(normalized_quaternion(q));
+  const R semi[3] = {semi_axes.x, semi_axes.y, semi_axes.z};
+  constexpr int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
+  for (int e = 0; e < 6; ++e) A[e] = Qm[e] = simd::broadcast<R>(0.0);
   for (int k = 0; k < 3; ++k) {
-    const Vec3 axis = R.column(k);
-    const double a2 = semi_axes[k] * semi_axes[k];
-    e.A = e.A + (1.0 / a2) * Mat3::outer(axis, axis);
-    e.Q = e.Q + a2 * Mat3::outer(axis, axis);
+    const R a2 = semi[k] * semi[k];
+    const R inverse_a2 = 1.0 / a2;
+    for (int e = 0; e < 6; ++e) {
+      const R outer = rotation.m[row[e]][k] * rotation.m[col[e]][k];
+      A[e] = A[e] + inverse_a2 * outer;
+      Qm[e] = Qm[e] + a2 * outer;
+    }
   }
-  return e;
+}
+
+KOKKOS_INLINE_FUNCTION Mat3 symmetric_from_entries(const double (&s)[6]) {
+  Mat3 m;
+  m.m[0][0] = s[0], m.m[1][1] = s[1], m.m[2][2] = s[2];
+  m.m[0][1] = m.m[1][0] = s[3];
+  m.m[0][2] = m.m[2][0] = s[4];
+  m.m[1][2] = m.m[2][1] = s[5];
+  return m;
+}
+
+KOKKOS_INLINE_FUNCTION EllipsoidFrame ellipsoid_frame(Quat q, Vec3 semi_axes) {
+  double a[6], qm[6];
+  frame_entries(q, semi_axes, a, qm);
+  return {symmetric_from_entries(a), symmetric_from_entries(qm)};
 }
 
 // F(x) = x^T A x - 1: negative inside, zero on the surface.
