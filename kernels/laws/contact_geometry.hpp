@@ -7,7 +7,11 @@
 // F_i(c_j) > 0 to -1 and g_j(s) = F_j(x(s)) rises from -1 to F_j(c_i) > 0, so each root is unique
 // and bracketed in (0, 1): P_i = x(s_i), P_j = x(s_j), and the pair overlaps iff s_i < s_j.
 // The rational g's are solved directly; the sextic's coefficients span many decades at aspect
-// ratio 3.5 and carry extraneous roots.
+// ratio 3.5 and carry extraneous roots. The solve is written once (solve_gp) for one pair and for
+// a lane of pairs in lock-step (core/simd.hpp; kernels/laws/contact_geometry_lanes.hpp packs the
+// lanes): a lane whose root has converged, or whose pair is proven apart, is masked out and keeps
+// its values, so each lane computes the one-pair bits.
+#include "core/simd.hpp"
 #include "kernels/laws/curvature.hpp"
 #include "kernels/laws/ellipsoid.hpp"
 
@@ -61,48 +65,75 @@ struct SpdFactor {
 // factor chains three sqrt-and-divide steps (each waits for the last), so one curve point took
 // ~150 cycles of latency; the cofactors are independent products and need one division.
 // M = s A_i + (1 - s) A_j has the condition number of the shapes' axis ratios squared (< 15 for
-// aspect ratio 3.5), far from where the adjugate loses accuracy against Cholesky.
-struct SymmetricInverse {
-  double xx, yy, zz, xy, xz, yz;
-  KOKKOS_INLINE_FUNCTION explicit SymmetricInverse(const Mat3& a) {
-    const double c00 = a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2);
-    const double c01 = a(0, 2) * a(1, 2) - a(0, 1) * a(2, 2);
-    const double c02 = a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1);
-    const double inverse_det = 1.0 / (a(0, 0) * c00 + a(0, 1) * c01 + a(0, 2) * c02);
+// aspect ratio 3.5), far from where the adjugate loses accuracy against Cholesky. From the six
+// entries (xx, yy, zz, xy, xz, yz) of one matrix or of a lane of matrices.
+template <class R>
+struct SymmetricInverseOf {
+  R xx, yy, zz, xy, xz, yz;
+  KOKKOS_INLINE_FUNCTION SymmetricInverseOf(R a00, R a11, R a22, R a01, R a02, R a12) {
+    const R c00 = a11 * a22 - a12 * a12;
+    const R c01 = a02 * a12 - a01 * a22;
+    const R c02 = a01 * a12 - a02 * a11;
+    const R inverse_det = 1.0 / (a00 * c00 + a01 * c01 + a02 * c02);
     xx = c00 * inverse_det;
     xy = c01 * inverse_det;
     xz = c02 * inverse_det;
-    yy = (a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2)) * inverse_det;
-    yz = (a(0, 1) * a(0, 2) - a(0, 0) * a(1, 2)) * inverse_det;
-    zz = (a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1)) * inverse_det;
+    yy = (a00 * a22 - a02 * a02) * inverse_det;
+    yz = (a01 * a02 - a00 * a12) * inverse_det;
+    zz = (a00 * a11 - a01 * a01) * inverse_det;
   }
-  KOKKOS_INLINE_FUNCTION Vec3 solve(Vec3 b) const {
+  template <class V>
+  KOKKOS_INLINE_FUNCTION V solve(const V& b) const {
     return {xx * b.x + xy * b.y + xz * b.z, xy * b.x + yy * b.y + yz * b.z, xz * b.x + yz * b.y + zz * b.z};
   }
 };
 
+// (s A_i + t A_j)^-1, entry by entry.
+KOKKOS_INLINE_FUNCTION SymmetricInverseOf<double> inverse_of_blend(double s, const Mat3& Ai, double t, const Mat3& Aj) {
+  return {s * Ai(0, 0) + t * Aj(0, 0), s * Ai(1, 1) + t * Aj(1, 1), s * Ai(2, 2) + t * Aj(2, 2),
+          s * Ai(0, 1) + t * Aj(0, 1), s * Ai(0, 2) + t * Aj(0, 2), s * Ai(1, 2) + t * Aj(1, 2)};
+}
+#if FLUIDIZE_HOST_LANES
+inline SymmetricInverseOf<lanes::Real> inverse_of_blend(lanes::Real s, const lanes::Symmetric& Ai, lanes::Real t,
+                                                        const lanes::Symmetric& Aj) {
+  return {s * Ai.xx + t * Aj.xx, s * Ai.yy + t * Aj.yy, s * Ai.zz + t * Aj.zz,
+          s * Ai.xy + t * Aj.xy, s * Ai.xz + t * Aj.xz, s * Ai.yz + t * Aj.yz};
+}
+#endif
+
 // One point of the curve with what both root solves need. With y = A_i x and z = M^-1 y:
 // dx/ds = -z/(1-s), dg_i/ds = -2 y.z/(1-s), dg_j/ds = 2 s y.z/(1-s)^2 (one solve serves both).
-struct CurvePoint {
-  double s = 0;
-  Vec3 x;
-  double g_i = 0, g_j = 0;
-  double dg_i = 0, dg_j = 0;
-  Vec3 dx;
+template <class V>
+struct CurvePointOf {
+  using R = simd::real_of<V>;
+  R s;
+  V x;
+  R g_i, g_j;
+  R dg_i, dg_j;
+  V dx;
 };
+using CurvePoint = CurvePointOf<Vec3>;
 
-KOKKOS_INLINE_FUNCTION CurvePoint evaluate_curve(const Mat3& Ai, const Mat3& Aj, Vec3 r, Vec3 Aj_r, double s) {
-  const double t = 1 - s;
-  const SymmetricInverse M(s * Ai + t * Aj);
-  CurvePoint p;
+template <class M, class V>
+KOKKOS_INLINE_FUNCTION CurvePointOf<V> select(M m, const CurvePointOf<V>& a, const CurvePointOf<V>& b) {
+  return {simd::select(m, a.s, b.s),       simd::select(m, a.x, b.x),       simd::select(m, a.g_i, b.g_i),
+          simd::select(m, a.g_j, b.g_j),   simd::select(m, a.dg_i, b.dg_i), simd::select(m, a.dg_j, b.dg_j),
+          simd::select(m, a.dx, b.dx)};
+}
+
+template <class S, class V, class R>
+KOKKOS_INLINE_FUNCTION CurvePointOf<V> evaluate_curve(const S& Ai, const S& Aj, const V& r, const V& Aj_r, R s) {
+  const R t = 1 - s;
+  const auto M = inverse_of_blend(s, Ai, t, Aj);
+  CurvePointOf<V> p;
   p.s = s;
   p.x = M.solve(t * Aj_r);
-  const Vec3 yi = Ai * p.x;
-  const Vec3 yj = Aj * p.x - Aj_r;  // A_j (x - r) without forming x - r twice
+  const V yi = Ai * p.x;
+  const V yj = Aj * p.x - Aj_r;  // A_j (x - r) without forming x - r twice
   p.g_i = dot(p.x, yi) - 1;
   p.g_j = dot(p.x - r, yj) - 1;
-  const Vec3 z = M.solve(yi);
-  const double q = dot(yi, z);
+  const V z = M.solve(yi);
+  const R q = dot(yi, z);
   p.dx = (-1.0 / t) * z;
   p.dg_i = -2 * q / t;
   p.dg_j = 2 * s * q / (t * t);
@@ -111,28 +142,42 @@ KOKKOS_INLINE_FUNCTION CurvePoint evaluate_curve(const Mat3& Ai, const Mat3& Aj,
 
 // PW's f(s) = s(1-s) r^T [(1-s)Q_i + s Q_j]^-1 r equals 1 + s g_i + (1-s) g_j, and
 // max f > 1 means separated, so any evaluated point with f > 1 proves separation.
-KOKKOS_INLINE_FUNCTION bool proves_separation(const CurvePoint& p) { return p.s * p.g_i + (1 - p.s) * p.g_j > 0; }
+template <class V>
+KOKKOS_INLINE_FUNCTION auto proves_separation(const CurvePointOf<V>& p) {
+  return p.s * p.g_i + (1 - p.s) * p.g_j > 0;
+}
 
-// Brackets of both roots, narrowed by every evaluation (g_i decreases, g_j increases).
-struct RootBrackets {
-  double lo_i = 0, hi_i = 1, lo_j = 0, hi_j = 1;
-  KOKKOS_INLINE_FUNCTION void narrow(const CurvePoint& p) {
-    if (p.g_i > 0) lo_i = max_with(lo_i, p.s); else hi_i = min_with(hi_i, p.s);
-    if (p.g_j < 0) lo_j = max_with(lo_j, p.s); else hi_j = min_with(hi_j, p.s);
+// Brackets of both roots, narrowed by every evaluation (g_i decreases, g_j increases) of the
+// lanes in m.
+template <class R>
+struct RootBracketsOf {
+  R lo_i, hi_i, lo_j, hi_j;
+  KOKKOS_INLINE_FUNCTION RootBracketsOf()
+      : lo_i(simd::broadcast<R>(0.0)), hi_i(simd::broadcast<R>(1.0)), lo_j(simd::broadcast<R>(0.0)),
+        hi_j(simd::broadcast<R>(1.0)) {}
+  template <class V, class M>
+  KOKKOS_INLINE_FUNCTION void narrow(const CurvePointOf<V>& p, M m) {
+    const M above_i = p.g_i > 0, below_j = p.g_j < 0;
+    lo_i = simd::select(m & above_i, simd::max_with(lo_i, p.s), lo_i);
+    hi_i = simd::select(m & simd::mask_not(above_i), simd::min_with(hi_i, p.s), hi_i);
+    lo_j = simd::select(m & below_j, simd::max_with(lo_j, p.s), lo_j);
+    hi_j = simd::select(m & simd::mask_not(below_j), simd::min_with(hi_j, p.s), hi_j);
   }
 };
 
-struct SolveState {
-  int iterations = 0;
-  bool capped = false;
-  bool separated = false;
+// Curve evaluations so far, and the lanes that hit the cap or were proven apart.
+template <class V>
+struct SolveStateOf {
+  simd::count_of<V> iterations{};
+  simd::mask_of<V> capped{}, separated{};
 };
 
 // First-order move along the curve: after a converged step |ds| <= 1e-11 this leaves an O(ds^2)
 // error instead of the O(ds) of stopping at the last evaluation, at no extra solve.
-KOKKOS_INLINE_FUNCTION CurvePoint advance(CurvePoint p, double ds) {
+template <class V, class R>
+KOKKOS_INLINE_FUNCTION CurvePointOf<V> advance(CurvePointOf<V> p, R ds) {
   p.s += ds;
-  p.x += ds * p.dx;
+  p.x = p.x + ds * p.dx;
   p.g_i += ds * p.dg_i;
   p.g_j += ds * p.dg_j;
   return p;
@@ -140,54 +185,176 @@ KOKKOS_INLINE_FUNCTION CurvePoint advance(CurvePoint p, double ds) {
 
 enum class Root { i, j };
 
-// Safeguarded Newton (rtsafe) from an already evaluated point p. Convergence is tested before
-// the bracket: once converged, the next step may leave the bracket by round-off (its end is the
-// current point), and treating that as a bad step sends the solve into a bisection tail.
-KOKKOS_INLINE_FUNCTION CurvePoint solve_root(Root root, CurvePoint p, RootBrackets& b, const Mat3& Ai, const Mat3& Aj,
-                                             Vec3 r, Vec3 Aj_r, SolveState& st) {
-  const bool for_j = root == Root::j;
+// Safeguarded Newton (rtsafe) from an already evaluated point p, for the lanes in `active` (the
+// others keep p as it is). Convergence is tested before the bracket: once converged, the next
+// step may leave the bracket by round-off (its end is the current point), and treating that as a
+// bad step sends the solve into a bisection tail.
+template <Root root, class S, class V, class M>
+KOKKOS_INLINE_FUNCTION void solve_root(CurvePointOf<V>& p, RootBracketsOf<simd::real_of<V>>& b, const S& Ai,
+                                       const S& Aj, const V& r, const V& Aj_r, M active, SolveStateOf<V>& st) {
+  using R = simd::real_of<V>;
+  constexpr bool for_j = root == Root::j;
   for (int k = 0;; ++k) {
-    const double g = for_j ? p.g_j : p.g_i;
-    const double dg = for_j ? p.dg_j : p.dg_i;
-    const double lo = for_j ? b.lo_j : b.lo_i;
-    const double hi = for_j ? b.hi_j : b.hi_i;
-    const bool has_newton_step = dg != 0;
-    const double ds = has_newton_step ? -g / dg : 0;
-    if (has_newton_step && kx::abs(ds) <= newton_accept) return advance(p, ds);
-    if (hi - lo <= root_tolerance) return advance(p, 0.5 * (lo + hi) - p.s);
+    const R g = for_j ? p.g_j : p.g_i;
+    const R dg = for_j ? p.dg_j : p.dg_i;
+    const R lo = for_j ? b.lo_j : b.lo_i;
+    const R hi = for_j ? b.hi_j : b.hi_i;
+    const M has_newton_step = dg != 0;
+    const R ds = simd::select(has_newton_step, -g / dg, simd::broadcast<R>(0.0));
+    const M accepted = active & has_newton_step & (simd::abs(ds) <= newton_accept);
+    p = select(accepted, advance(p, ds), p);
+    active = active & simd::mask_not(accepted);
+    const M bracketed = active & (hi - lo <= root_tolerance);
+    p = select(bracketed, advance(p, 0.5 * (lo + hi) - p.s), p);
+    active = active & simd::mask_not(bracketed);
+    if (!simd::any(active)) return;
     if (k == iteration_cap) {
-      st.capped = true;
-      return p;
+      st.capped = st.capped | active;
+      return;
     }
-    double s_next = p.s + ds;
-    if (!(has_newton_step && s_next > lo && s_next < hi)) s_next = 0.5 * (lo + hi);
-    p = evaluate_curve(Ai, Aj, r, Aj_r, s_next);
-    ++st.iterations;
-    b.narrow(p);
-    if (proves_separation(p)) {
-      st.separated = true;
-      return p;
-    }
+    R s_next = p.s + ds;
+    s_next = simd::select(has_newton_step & (s_next > lo) & (s_next < hi), s_next, 0.5 * (lo + hi));
+    const CurvePointOf<V> next = evaluate_curve(Ai, Aj, r, Aj_r, s_next);
+    p = select(active, next, p);
+    simd::count_where(st.iterations, active);
+    b.narrow(next, active);
+    const M apart = active & proves_separation(next);
+    st.separated = st.separated | apart;
+    active = active & simd::mask_not(apart);
   }
+}
+
+// R* = 1/sqrt(det K) for the plane normal to d, any non-zero vector along the normal, with the
+// tangent basis left unnormalised: e1 = d x a, e2 = d x e1 make every entry of K scale so that
+// its determinant grows by |d|^2 |e1|^4, which is divided out at the end. Normalising d and e1
+// were two sqrt-and-divide steps on the pair's dependency chain.
+template <class S, class V, class R>
+KOKKOS_INLINE_FUNCTION R effective_radius_along(const S& Ai, R inverse_gradient_i, const S& Aj, R inverse_gradient_j,
+                                                const V& d) {
+  using M = simd::mask_of<V>;
+  const R ax = simd::abs(d.x), ay = simd::abs(d.y), az = simd::abs(d.z);
+  const M least_x = (ax <= ay) & (ax <= az);
+  const M least_y = simd::mask_not(least_x) & (ay <= az);
+  const M least_z = simd::mask_not(least_x) & simd::mask_not(least_y);
+  const R one = simd::broadcast<R>(1.0), zero = simd::broadcast<R>(0.0);
+  const V least{simd::select(least_x, one, zero), simd::select(least_y, one, zero), simd::select(least_z, one, zero)};
+  const V e1 = cross(d, least);
+  const V e2 = cross(d, e1);
+  const V Ai_e1 = Ai * e1, Ai_e2 = Ai * e2, Aj_e1 = Aj * e1, Aj_e2 = Aj * e2;
+  const R k11 = inverse_gradient_i * dot(e1, Ai_e1) + inverse_gradient_j * dot(e1, Aj_e1);
+  const R k12 = inverse_gradient_i * dot(e2, Ai_e1) + inverse_gradient_j * dot(e2, Aj_e1);
+  const R k22 = inverse_gradient_i * dot(e2, Ai_e2) + inverse_gradient_j * dot(e2, Aj_e2);
+  const R det = k11 * k22 - k12 * k12;
+  return simd::select(det > 0, dot(e1, e1) * simd::sqrt(dot(d, d) / det), zero);
 }
 
 // Geometry of a pair from its two deepest points (relative to c_i), with the GP normal
 // n = normalize(n_i(P_i) - n_j(P_j)) and delta_n = (P_i - P_j).n. The line P_i -> P_j and
 // |P_i - P_j| are not used: at 1 % overlap they were up to 45 deg and 40 % off the true values.
+template <class V>
+struct DeepestPointGeometryOf {
+  V normal, point;
+  simd::real_of<V> overlap, radius;
+};
+
+template <class S, class V>
+KOKKOS_INLINE_FUNCTION DeepestPointGeometryOf<V> geometry_from_deepest_points(const V& r, const S& Ai, const S& Aj,
+                                                                             const V& Pi, const V& Pj) {
+  using R = simd::real_of<V>;
+  const V gradient_i = Ai * Pi, gradient_j = Aj * (Pj - r);
+  const R inverse_gradient_i = 1.0 / simd::sqrt(dot(gradient_i, gradient_i));
+  const R inverse_gradient_j = 1.0 / simd::sqrt(dot(gradient_j, gradient_j));
+  const V difference = inverse_gradient_i * gradient_i - inverse_gradient_j * gradient_j;
+  const auto has_direction = dot(difference, difference) > 0;
+  const R zero = simd::broadcast<R>(0.0);
+  const V up{zero, zero, simd::broadcast<R>(1.0)};
+  DeepestPointGeometryOf<V> f;
+  f.normal = simd::select(has_direction, (1.0 / simd::sqrt(dot(difference, difference))) * difference, up);
+  f.point = 0.5 * (Pi + Pj);
+  f.overlap = dot(Pi - Pj, f.normal);
+  f.radius = effective_radius_along(Ai, inverse_gradient_i, Aj, inverse_gradient_j,
+                                    simd::select(has_direction, difference, f.normal));
+  return f;
+}
+
+// The two GP roots and what follows from them, for one pair or a lane of pairs. `deep`: a
+// centre inside the other ellipsoid (no root; the caller takes the deep-overlap path);
+// `solved_j`: s_i converged with F_j(P_i) < 0, so s_j was solved; `touching_roots`: both roots
+// found and not proven apart, so `geometry` holds (its overlap may still be <= 0 at tangency).
+template <class V>
+struct GpSolveOf {
+  using R = simd::real_of<V>;
+  using M = simd::mask_of<V>;
+  M deep, solved_j, touching_roots;
+  R s_i, s_j;
+  V deepest_i, deepest_j;
+  DeepestPointGeometryOf<V> geometry;
+  SolveStateOf<V> state;
+};
+
+// r = c_j - c_i (minimum image already applied). warm_i in (0, 1) starts the s_i solve there
+// (the previous step's s_i); anything else is a cold start from the sphere estimate
+// s0 = rho_i/(rho_i + rho_j), rho_k = centre-to-surface distance of k along r, which is exact for
+// touching spheres. Separated pairs leave as soon as one evaluation has f(s) > 1, and at the
+// latest when s_i has converged (f(s_i) = 1 + (1 - s_i) F_j(P_i) > 1 iff separated). warm_j,
+// inside the bracket, starts the s_j solve (usually a Newton step or two from the new root,
+// where s_i is several away).
+template <class S, class V, class R>
+KOKKOS_INLINE_FUNCTION GpSolveOf<V> solve_gp(const V& r, const S& Ai, const S& Aj, R warm_i, R warm_j) {
+  using M = simd::mask_of<V>;
+  GpSolveOf<V> out{};
+  const V Aj_r = Aj * r;
+  const R ri_form = dot(r, Ai * r);  // F_i(c_j) + 1
+  const R rj_form = dot(r, Aj_r);    // F_j(c_i) + 1
+  out.deep = (ri_form <= 1) | (rj_form <= 1);
+  if (!simd::any(simd::mask_not(out.deep))) return out;
+
+  const R s0 = simd::select((warm_i > 0) & (warm_i < 1), warm_i, 1.0 / (1.0 + simd::sqrt(ri_form / rj_form)));
+  RootBracketsOf<R> brackets;
+  SolveStateOf<V> st;
+  const M all = simd::mask_not(M{});
+  CurvePointOf<V> p = evaluate_curve(Ai, Aj, r, Aj_r, s0);
+  simd::count_where(st.iterations, all);
+  brackets.narrow(p, all);
+  solve_root<Root::i>(p, brackets, Ai, Aj, r, Aj_r, simd::mask_not(out.deep) & simd::mask_not(proves_separation(p)),
+                      st);
+  out.s_i = p.s;
+  out.solved_j = simd::mask_not(out.deep) & simd::mask_not(st.separated) & simd::mask_not(proves_separation(p)) &
+                 simd::mask_not(p.g_j >= 0);  // F_j(P_i) >= 0: not touching
+  out.deepest_i = p.x;
+  out.touching_roots = out.solved_j;
+  if (simd::any(out.solved_j)) {
+    // g_j(s_i) < 0 was just established
+    brackets.lo_j = simd::select(out.solved_j, simd::max_with(brackets.lo_j, p.s), brackets.lo_j);
+    const M warm_start_j = out.solved_j & (warm_j > brackets.lo_j) & (warm_j < brackets.hi_j);
+    if (simd::any(warm_start_j)) {
+      const CurvePointOf<V> q = evaluate_curve(Ai, Aj, r, Aj_r, warm_j);
+      p = select(warm_start_j, q, p);
+      simd::count_where(st.iterations, warm_start_j);
+      brackets.narrow(q, warm_start_j);
+    }
+    solve_root<Root::j>(p, brackets, Ai, Aj, r, Aj_r, out.solved_j, st);
+    out.s_j = p.s;
+    out.deepest_j = p.x;
+    out.touching_roots = out.solved_j & simd::mask_not(st.separated);  // only round-off at tangency separates here
+    if (simd::any(out.touching_roots))
+      out.geometry = geometry_from_deepest_points(r, Ai, Aj, out.deepest_i, out.deepest_j);
+  }
+  out.state = st;
+  return out;
+}
+
+// The GP geometry written into a ContactGeometry.
 KOKKOS_INLINE_FUNCTION void fill_from_deepest_points(ContactGeometry& c, Vec3 r, const EllipsoidFrame& ei,
                                                      const EllipsoidFrame& ej, Vec3 Pi, Vec3 Pj) {
-  const Vec3 gradient_i = ei.A * Pi, gradient_j = ej.A * (Pj - r);
-  const double inverse_gradient_i = 1.0 / norm(gradient_i), inverse_gradient_j = 1.0 / norm(gradient_j);
-  const Vec3 difference = inverse_gradient_i * gradient_i - inverse_gradient_j * gradient_j;
-  const bool has_direction = norm2(difference) > 0;
-  c.normal = has_direction ? normalized(difference) : Vec3{0, 0, 1};
+  const DeepestPointGeometryOf<Vec3> f = geometry_from_deepest_points(r, ei.A, ej.A, Pi, Pj);
+  c.normal = f.normal;
   c.deepest_i = Pi;
   c.deepest_j = Pj;
-  c.point = 0.5 * (Pi + Pj);
-  c.overlap = dot(Pi - Pj, c.normal);
+  c.point = f.point;
+  c.overlap = f.overlap;
   c.touching = c.overlap > 0;
-  c.radius = effective_radius_along(ei.A, inverse_gradient_i, ej.A, inverse_gradient_j,
-                                    has_direction ? difference : c.normal);
+  c.radius = f.radius;
 }
 
 // A centre lies inside the other ellipsoid: g has no root in (0, 1). Clamp the roots to the ends
@@ -211,48 +378,27 @@ KOKKOS_INLINE_FUNCTION ContactGeometry deep_overlap_geometry(Vec3 r, const Ellip
 
 }  // namespace contact_detail
 
-// r = c_j - c_i (minimum image already applied). warm_s in (0, 1) starts the s_i solve there
-// (pass the previous step's s_i); anything else is a cold start from the sphere estimate
-// s0 = rho_i/(rho_i + rho_j), rho_k = centre-to-surface distance of k along r, which is exact for
-// touching spheres. Separated pairs leave as soon as one evaluation has f(s) > 1, and at the
-// latest when s_i has converged (f(s_i) = 1 + (1 - s_i) F_j(P_i) > 1 iff separated).
+// One pair: solve_gp, then the deep-overlap path where a centre lies inside the other. warm_s,
+// warm_s_j: the previous step's roots (anything outside (0, 1) is a cold start).
 KOKKOS_INLINE_FUNCTION ContactGeometry detect_contact(Vec3 r, const EllipsoidFrame& ei, const EllipsoidFrame& ej,
                                                       double warm_s, double warm_s_j = -1) {
   using namespace contact_detail;
-  const Vec3 Aj_r = ej.A * r;
-  const double ri_form = dot(r, ei.A * r);  // F_i(c_j) + 1
-  const double rj_form = dot(r, Aj_r);      // F_j(c_i) + 1
-  if (ri_form <= 1 || rj_form <= 1) return deep_overlap_geometry(r, ei, ej);
-
-  const double s0 = (warm_s > 0 && warm_s < 1) ? warm_s : 1.0 / (1.0 + kx::sqrt(ri_form / rj_form));
-  RootBrackets brackets;
-  SolveState st;
-  CurvePoint p = evaluate_curve(ei.A, ej.A, r, Aj_r, s0);
-  st.iterations = 1;
-  brackets.narrow(p);
-
+  const GpSolveOf<Vec3> gp = solve_gp(r, ei.A, ej.A, warm_s, warm_s_j);
+  if (gp.deep) return deep_overlap_geometry(r, ei, ej);
   ContactGeometry c;
-  if (!proves_separation(p)) p = solve_root(Root::i, p, brackets, ei.A, ej.A, r, Aj_r, st);
-  c.s_i = p.s;
-  c.iterations = st.iterations;
-  c.hit_iteration_cap = st.capped;
-  if (st.separated || proves_separation(p) || p.g_j >= 0) return c;  // F_j(P_i) >= 0: not touching
-
-  const Vec3 Pi = p.x;
-  brackets.lo_j = max_with(brackets.lo_j, p.s);  // g_j(s_i) < 0 was just established
-  // The previous step's s_j is usually a Newton step or two from the new root, where s_i is
-  // several away.
-  if (warm_s_j > brackets.lo_j && warm_s_j < brackets.hi_j) {
-    p = evaluate_curve(ei.A, ej.A, r, Aj_r, warm_s_j);
-    ++st.iterations;
-    brackets.narrow(p);
-  }
-  p = solve_root(Root::j, p, brackets, ei.A, ej.A, r, Aj_r, st);
-  c.s_j = p.s;
-  c.iterations = st.iterations;
-  c.hit_iteration_cap = st.capped;
-  if (st.separated) return c;  // only round-off at exact tangency gets here
-  fill_from_deepest_points(c, r, ei, ej, Pi, p.x);
+  c.s_i = gp.s_i;
+  c.iterations = gp.state.iterations;
+  c.hit_iteration_cap = gp.state.capped;
+  if (!gp.solved_j) return c;  // apart
+  c.s_j = gp.s_j;
+  if (!gp.touching_roots) return c;  // only round-off at exact tangency gets here
+  c.normal = gp.geometry.normal;
+  c.deepest_i = gp.deepest_i;
+  c.deepest_j = gp.deepest_j;
+  c.point = gp.geometry.point;
+  c.overlap = gp.geometry.overlap;
+  c.touching = c.overlap > 0;
+  c.radius = gp.geometry.radius;
   return c;
 }
 

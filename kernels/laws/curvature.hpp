@@ -35,24 +35,6 @@ KOKKOS_INLINE_FUNCTION double gap_hessian_determinant(const Mat3& Wi, const Mat3
   return k11 * k22 - k12 * k21;
 }
 
-// R* = 1/sqrt(det K) for the plane normal to d, any non-zero vector along the normal, with the
-// tangent basis left unnormalised: e1 = d x a, e2 = d x e1 make every entry of K scale so that
-// its determinant grows by |d|^2 |e1|^4, which is divided out at the end. Normalising d and e1
-// were two sqrt-and-divide steps on the pair's dependency chain.
-KOKKOS_INLINE_FUNCTION double effective_radius_along(const Mat3& Ai, double inverse_gradient_i, const Mat3& Aj,
-                                                     double inverse_gradient_j, Vec3 d) {
-  const double ax = kx::abs(d.x), ay = kx::abs(d.y), az = kx::abs(d.z);
-  const Vec3 least = (ax <= ay && ax <= az) ? Vec3{1, 0, 0} : (ay <= az ? Vec3{0, 1, 0} : Vec3{0, 0, 1});
-  const Vec3 e1 = cross(d, least);
-  const Vec3 e2 = cross(d, e1);
-  const Vec3 Ai_e1 = Ai * e1, Ai_e2 = Ai * e2, Aj_e1 = Aj * e1, Aj_e2 = Aj * e2;
-  const double k11 = inverse_gradient_i * dot(e1, Ai_e1) + inverse_gradient_j * dot(e1, Aj_e1);
-  const double k12 = inverse_gradient_i * dot(e2, Ai_e1) + inverse_gradient_j * dot(e2, Aj_e1);
-  const double k22 = inverse_gradient_i * dot(e2, Ai_e2) + inverse_gradient_j * dot(e2, Aj_e2);
-  const double det = k11 * k22 - k12 * k12;
-  return det > 0 ? norm2(e1) * kx::sqrt(norm2(d) / det) : 0.0;
-}
-
 KOKKOS_INLINE_FUNCTION double radius_from_hessian_determinant(double det) { return det > 0 ? 1.0 / kx::sqrt(det) : 0.0; }
 
 // Hertz effective radius R* = 1/sqrt(det K) (Johnson 1985, section 4.2): R1 R2/(R1 + R2) for
