@@ -10,12 +10,12 @@ enum class Group { dem, gas, turbulence };
 
 struct Column {
   const char* name;
-  double TimeseriesRow::*field;
+  double (*value)(const TimeseriesRow&);
   Group group;
 };
 
 #define FLUIDIZE_COLUMN(field, group) \
-  Column { #field, &TimeseriesRow::field, Group::group }
+  Column { #field, [](const TimeseriesRow& r) { return r.field; }, Group::group }
 const std::array<Column, 31> columns = {
     FLUIDIZE_COLUMN(time, dem),
     FLUIDIZE_COLUMN(step, dem),
@@ -107,7 +107,7 @@ std::vector<std::string> TimeseriesLayout::names() const {
 std::vector<double> TimeseriesLayout::values(const TimeseriesRow& row) const {
   std::vector<double> out;
   for (const Column& c : columns)
-    if (written(c.group, gas_, turbulent_)) out.push_back(row.*c.field);
+    if (written(c.group, gas_, turbulent_)) out.push_back(c.value(row));
   return out;
 }
 

@@ -37,14 +37,14 @@ inline lanes::Quat select(lanes::Mask m, const lanes::Quat& a, const lanes::Quat
 // The Hamilton product of anything with members w, x, y, z: a Quat, or quaternions in SIMD
 // lanes, with the same operations.
 template <class Q>
-KOKKOS_INLINE_FUNCTION Q hamilton_product(const Q& a, const Q& b) {
+KOKKOS_FORCEINLINE_FUNCTION Q hamilton_product(const Q& a, const Q& b) {
   return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 KOKKOS_INLINE_FUNCTION Quat operator*(Quat a, Quat b) { return hamilton_product(a, b); }
 KOKKOS_INLINE_FUNCTION double norm(Quat q) { return kx::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z); }
 template <class Q>
-KOKKOS_INLINE_FUNCTION Q normalized_quaternion(const Q& q) {
+KOKKOS_FORCEINLINE_FUNCTION Q normalized_quaternion(const Q& q) {
   const auto s = 1.0 / simd::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   return {q.w * s, q.x * s, q.y * s, q.z * s};
 }
@@ -53,7 +53,7 @@ KOKKOS_INLINE_FUNCTION Quat conjugate(Quat q) { return {q.w, -q.x, -q.y, -q.z}; 
 
 // Rotation by angle about a unit axis (`small`: small_angle_sincos).
 template <class V, class R, class M>
-KOKKOS_INLINE_FUNCTION typename quaternion_for<V>::type axis_angle(const V& axis, R angle, M& small) {
+KOKKOS_FORCEINLINE_FUNCTION typename quaternion_for<V>::type axis_angle(const V& axis, R angle, M& small) {
   const auto half = small_angle_sincos(0.5 * angle, small);
   return {half.cos, half.sin * axis.x, half.sin * axis.y, half.sin * axis.z};
 }
@@ -64,7 +64,7 @@ KOKKOS_INLINE_FUNCTION Quat axis_angle(Vec3 axis, double angle) {
 
 // The rotation matrix of a unit quaternion's components, for a double or a SIMD lane type.
 template <class T>
-KOKKOS_INLINE_FUNCTION void rotation_entries(T w, T x, T y, T z, T (&m)[3][3]) {
+KOKKOS_FORCEINLINE_FUNCTION void rotation_entries(T w, T x, T y, T z, T (&m)[3][3]) {
   m[0][0] = 1 - 2 * (y * y + z * z);
   m[0][1] = 2 * (x * y - w * z);
   m[0][2] = 2 * (x * z + w * y);
@@ -88,18 +88,18 @@ struct RotationOf {
   R m[3][3];
 };
 template <class Q>
-KOKKOS_INLINE_FUNCTION auto rotation_of(const Q& q) {
+KOKKOS_FORCEINLINE_FUNCTION auto rotation_of(const Q& q) {
   RotationOf<decltype(Q::w)> r;
   rotation_entries(q.w, q.x, q.y, q.z, r.m);
   return r;
 }
 template <class R, class V>
-KOKKOS_INLINE_FUNCTION V times(const RotationOf<R>& a, const V& v) {
+KOKKOS_FORCEINLINE_FUNCTION V times(const RotationOf<R>& a, const V& v) {
   return {a.m[0][0] * v.x + a.m[0][1] * v.y + a.m[0][2] * v.z, a.m[1][0] * v.x + a.m[1][1] * v.y + a.m[1][2] * v.z,
           a.m[2][0] * v.x + a.m[2][1] * v.y + a.m[2][2] * v.z};
 }
 template <class R, class V>
-KOKKOS_INLINE_FUNCTION V transpose_times(const RotationOf<R>& a, const V& v) {
+KOKKOS_FORCEINLINE_FUNCTION V transpose_times(const RotationOf<R>& a, const V& v) {
   return {a.m[0][0] * v.x + a.m[1][0] * v.y + a.m[2][0] * v.z, a.m[0][1] * v.x + a.m[1][1] * v.y + a.m[2][1] * v.z,
           a.m[0][2] * v.x + a.m[1][2] * v.y + a.m[2][2] * v.z};
 }

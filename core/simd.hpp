@@ -14,6 +14,15 @@
 #include "core/lanes.hpp"
 #include "core/vec3.hpp"
 
+// A law's lock-step loop (the GP root solve): out of line on the host, where inlined into its
+// caller it made the caller spill its lanes (spheroid beds 4-6 % slower, measured); inline in
+// device code.
+#if defined(__CUDACC__) || defined(__HIPCC__)
+#define FLUIDIZE_LOOP_FUNCTION KOKKOS_INLINE_FUNCTION
+#else
+#define FLUIDIZE_LOOP_FUNCTION inline __attribute__((noinline))
+#endif
+
 namespace fluidize::simd {
 
 template <class V>

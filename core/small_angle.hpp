@@ -16,7 +16,7 @@ struct SinCos {
 // the same bits. Horner in x^2 with the coefficients folded at compile time (a
 // division per term would cost more than libm).
 template <class T>
-KOKKOS_INLINE_FUNCTION void small_angle_polynomials(T x, T& sin_x, T& cos_x) {
+KOKKOS_FORCEINLINE_FUNCTION void small_angle_polynomials(T x, T& sin_x, T& cos_x) {
   const T x2 = x * x;
   constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880, s11 = -1.0 / 39916800;
   constexpr double c2 = -1.0 / 2, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800;
@@ -40,7 +40,7 @@ KOKKOS_INLINE_FUNCTION SinCos small_angle_sincos(double x, bool&) { return small
 struct SinCosLanes {
   lanes::Real sin, cos;
 };
-inline SinCosLanes small_angle_sincos(lanes::Real x, lanes::Mask& small) {
+KOKKOS_FORCEINLINE_FUNCTION SinCosLanes small_angle_sincos(lanes::Real x, lanes::Mask& small) {
   small &= lanes::abs(x) < 0.1;
   SinCosLanes r;
   small_angle_polynomials(x, r.sin, r.cos);

@@ -110,7 +110,7 @@ struct KickAndDrift {
     const FirstHalfOf<lanes::Vec3, lanes::Quat> r =
         first_half(v0, f0, L0, t0, x0, q0, mass, inertia, spheres, dt, half_dt, small);
     if (lanes::any(~small)) return false;
-    lanes::Real A[6], Q[6];
+    SymmetricEntries<lanes::Real> A, Q;
     if (frames.store_shape_matrices) frame_entries(r.q, semi_axes, A, Q);
     for (int k = 0; k < lanes::width; ++k) {
       const int i = begin + k;

@@ -23,7 +23,7 @@ struct OrientationFrames {
   // The same with w already computed (kernels/kick_and_drift.hpp).
   KOKKOS_INLINE_FUNCTION void store_with(int i, Quat q, Vec3 w, const Shape& s) const {
     if (store_shape_matrices) {
-      double a[6], qm[6];
+      SymmetricEntries<double> a, qm;
       frame_entries(q, s.semi_axes, a, qm);
       store_entries(i, a, qm, 0);
     }
@@ -31,11 +31,12 @@ struct OrientationFrames {
   }
   // Row i of A and Q from frame_entries of one body, or of lane k of a lane of bodies.
   template <class R>
-  KOKKOS_INLINE_FUNCTION void store_entries(int i, const R (&a)[6], const R (&qm)[6], int k) const {
-    for (int e = 0; e < 6; ++e) {
-      A(i, e) = lane_of(a[e], k);
-      Q(i, e) = lane_of(qm[e], k);
-    }
+  KOKKOS_FORCEINLINE_FUNCTION void store_entries(int i, const SymmetricEntries<R>& a, const SymmetricEntries<R>& qm,
+                                                 int k) const {
+    A(i, 0) = lane_of(a.xx, k), A(i, 1) = lane_of(a.yy, k), A(i, 2) = lane_of(a.zz, k);
+    A(i, 3) = lane_of(a.xy, k), A(i, 4) = lane_of(a.xz, k), A(i, 5) = lane_of(a.yz, k);
+    Q(i, 0) = lane_of(qm.xx, k), Q(i, 1) = lane_of(qm.yy, k), Q(i, 2) = lane_of(qm.zz, k);
+    Q(i, 3) = lane_of(qm.xy, k), Q(i, 4) = lane_of(qm.xz, k), Q(i, 5) = lane_of(qm.yz, k);
   }
   KOKKOS_INLINE_FUNCTION static double lane_of(double x, int) { return x; }
 #if FLUIDIZE_HOST_LANES

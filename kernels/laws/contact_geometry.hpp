@@ -190,7 +190,7 @@ enum class Root { i, j };
 // step may leave the bracket by round-off (its end is the current point), and treating that as a
 // bad step sends the solve into a bisection tail.
 template <Root root, class S, class V, class M>
-KOKKOS_INLINE_FUNCTION void solve_root(CurvePointOf<V>& p, RootBracketsOf<simd::real_of<V>>& b, const S& Ai,
+FLUIDIZE_LOOP_FUNCTION void solve_root(CurvePointOf<V>& p, RootBracketsOf<simd::real_of<V>>& b, const S& Ai,
                                        const S& Aj, const V& r, const V& Aj_r, M active, SolveStateOf<V>& st) {
   using R = simd::real_of<V>;
   constexpr bool for_j = root == Root::j;
@@ -300,13 +300,17 @@ struct GpSolveOf {
 // inside the bracket, starts the s_j solve (usually a Newton step or two from the new root,
 // where s_i is several away).
 template <class S, class V, class R>
-KOKKOS_INLINE_FUNCTION GpSolveOf<V> solve_gp(const V& r, const S& Ai, const S& Aj, R warm_i, R warm_j) {
+KOKKOS_FORCEINLINE_FUNCTION GpSolveOf<V> solve_gp(const V& r, const S& Ai, const S& Aj, R warm_i, R warm_j) {
   using M = simd::mask_of<V>;
-  GpSolveOf<V> out{};
+  // Not zero-filled (a kilobyte of lanes per group): each field is written before it is read,
+  // and the callers read a field only where the masks say it was solved.
+  GpSolveOf<V> out;
   const V Aj_r = Aj * r;
   const R ri_form = dot(r, Ai * r);  // F_i(c_j) + 1
   const R rj_form = dot(r, Aj_r);    // F_j(c_i) + 1
   out.deep = (ri_form <= 1) | (rj_form <= 1);
+  out.solved_j = out.touching_roots = M{};
+  out.state = SolveStateOf<V>{};
   if (!simd::any(simd::mask_not(out.deep))) return out;
 
   const R s0 = simd::select((warm_i > 0) & (warm_i < 1), warm_i, 1.0 / (1.0 + simd::sqrt(ri_form / rj_form)));

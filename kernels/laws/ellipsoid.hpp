@@ -12,37 +12,47 @@ struct EllipsoidFrame {
   Mat3 Q;  // R diag(a^2, b^2, c^2) R^T
 };
 
-// The six distinct entries (xx, yy, zz, xy, xz, yz) of A and Q, for one body or a lane of bodies,
-// summed over the axes from zero. q is normalised here, so a slightly drifted quaternion still
-// gives a rigid rotation.
+// The six distinct entries of a symmetric matrix, of one body or of a lane of bodies.
+template <class R>
+struct SymmetricEntries {
+  R xx, yy, zz, xy, xz, yz;
+};
+
+// A and Q of one body or of a lane of bodies, summed over the axes from zero. Named fields, not
+// an array: an array of lanes was kept in memory, each sum a load and a store. q is normalised
+// here, so a slightly drifted quaternion still gives a rigid rotation.
 template <class Q, class V, class R>
-KOKKOS_INLINE_FUNCTION void frame_entries(const Q& q, const V& semi_axes, R (&A)[6], R (&Qm)[6]) {
+KOKKOS_FORCEINLINE_FUNCTION void frame_entries(const Q& q, const V& semi_axes, SymmetricEntries<R>& A,
+                                               SymmetricEntries<R>& Qm) {
   const auto rotation = rotation_of(normalized_quaternion(q));
+  const R zero = simd::broadcast<R>(0.0);
+  A = {zero, zero, zero, zero, zero, zero};
+  Qm = A;
   const R semi[3] = {semi_axes.x, semi_axes.y, semi_axes.z};
-  constexpr int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
-  for (int e = 0; e < 6; ++e) A[e] = Qm[e] = simd::broadcast<R>(0.0);
   for (int k = 0; k < 3; ++k) {
+    const R u0 = rotation.m[0][k], u1 = rotation.m[1][k], u2 = rotation.m[2][k];
     const R a2 = semi[k] * semi[k];
     const R inverse_a2 = 1.0 / a2;
-    for (int e = 0; e < 6; ++e) {
-      const R outer = rotation.m[row[e]][k] * rotation.m[col[e]][k];
-      A[e] = A[e] + inverse_a2 * outer;
-      Qm[e] = Qm[e] + a2 * outer;
-    }
+    A.xx = A.xx + inverse_a2 * (u0 * u0), Qm.xx = Qm.xx + a2 * (u0 * u0);
+    A.yy = A.yy + inverse_a2 * (u1 * u1), Qm.yy = Qm.yy + a2 * (u1 * u1);
+    A.zz = A.zz + inverse_a2 * (u2 * u2), Qm.zz = Qm.zz + a2 * (u2 * u2);
+    A.xy = A.xy + inverse_a2 * (u0 * u1), Qm.xy = Qm.xy + a2 * (u0 * u1);
+    A.xz = A.xz + inverse_a2 * (u0 * u2), Qm.xz = Qm.xz + a2 * (u0 * u2);
+    A.yz = A.yz + inverse_a2 * (u1 * u2), Qm.yz = Qm.yz + a2 * (u1 * u2);
   }
 }
 
-KOKKOS_INLINE_FUNCTION Mat3 symmetric_from_entries(const double (&s)[6]) {
+KOKKOS_INLINE_FUNCTION Mat3 symmetric_from_entries(const SymmetricEntries<double>& s) {
   Mat3 m;
-  m.m[0][0] = s[0], m.m[1][1] = s[1], m.m[2][2] = s[2];
-  m.m[0][1] = m.m[1][0] = s[3];
-  m.m[0][2] = m.m[2][0] = s[4];
-  m.m[1][2] = m.m[2][1] = s[5];
+  m.m[0][0] = s.xx, m.m[1][1] = s.yy, m.m[2][2] = s.zz;
+  m.m[0][1] = m.m[1][0] = s.xy;
+  m.m[0][2] = m.m[2][0] = s.xz;
+  m.m[1][2] = m.m[2][1] = s.yz;
   return m;
 }
 
 KOKKOS_INLINE_FUNCTION EllipsoidFrame ellipsoid_frame(Quat q, Vec3 semi_axes) {
-  double a[6], qm[6];
+  SymmetricEntries<double> a, qm;
   frame_entries(q, semi_axes, a, qm);
   return {symmetric_from_entries(a), symmetric_from_entries(qm)};
 }

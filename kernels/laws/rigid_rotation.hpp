@@ -19,7 +19,7 @@ namespace fluidize {
 // Turns the body by `angle` about its own axis k: q <- q (cos angle/2, sin angle/2 e_k). A vector
 // fixed in space, seen from the body, turns the other way: l_body rotates by -angle about e_k.
 template <int k, class Q, class V, class R, class M>
-KOKKOS_INLINE_FUNCTION void turn_about_body_axis(Q& q, V& l_body, R angle, M& small) {
+KOKKOS_FORCEINLINE_FUNCTION void turn_about_body_axis(Q& q, V& l_body, R angle, M& small) {
   const auto half = small_angle_sincos(0.5 * angle, small);
   const R zero = simd::broadcast<R>(0.0);
   q = hamilton_product(q, Q{half.cos, k == 0 ? half.sin : zero, k == 1 ? half.sin : zero, k == 2 ? half.sin : zero});
@@ -36,7 +36,7 @@ KOKKOS_INLINE_FUNCTION void turn_about_body_axis(Q& q, V& l_body, R angle, M& sm
 // Free rotation over dt with the space-frame angular momentum fixed; returns the new unit
 // quaternion (body -> space).
 template <class Q, class V, class M>
-KOKKOS_INLINE_FUNCTION Q rotate_free(Q q, V angular_momentum_space, V inertia_body, double dt, M& small) {
+KOKKOS_FORCEINLINE_FUNCTION Q rotate_free(Q q, V angular_momentum_space, V inertia_body, double dt, M& small) {
   V l_body = transpose_times(rotation_of(q), angular_momentum_space);
   const double h = 0.5 * dt;
   // The rate about body axis k is L_k / I_k, constant while only that axis turns.
@@ -54,7 +54,7 @@ KOKKOS_INLINE_FUNCTION Quat rotate_free(Quat q, Vec3 angular_momentum_space, Vec
 
 // w = R I^-1 R^T L.
 template <class Q, class V>
-KOKKOS_INLINE_FUNCTION V angular_velocity_space(const Q& q, const V& angular_momentum_space, const V& inertia_body) {
+KOKKOS_FORCEINLINE_FUNCTION V angular_velocity_space(const Q& q, const V& angular_momentum_space, const V& inertia_body) {
   const auto r = rotation_of(q);
   const V l_body = transpose_times(r, angular_momentum_space);
   return times(r, V{l_body.x / inertia_body.x, l_body.y / inertia_body.y, l_body.z / inertia_body.z});
@@ -63,7 +63,7 @@ KOKKOS_INLINE_FUNCTION V angular_velocity_space(const Q& q, const V& angular_mom
 // w of a body, or of a lane of bodies of one kind: L / I for isotropic inertia, without the two
 // rotations (which agree to rounding).
 template <class Q, class V>
-KOKKOS_INLINE_FUNCTION V angular_velocity_of(const Q& q, const V& L, const V& inertia, bool sphere) {
+KOKKOS_FORCEINLINE_FUNCTION V angular_velocity_of(const Q& q, const V& L, const V& inertia, bool sphere) {
   return sphere ? (1.0 / inertia.x) * L : angular_velocity_space(q, L, inertia);
 }
 
