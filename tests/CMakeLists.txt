@@ -116,20 +116,20 @@ add_test(NAME cli_bench_small_bed COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE
 # 35 minutes on 2 cores, label validation) and records its figures in docs/validation.md. OpenMP
 # builds only: the sanitizer build would take hours.
 if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "openmp")
-  add_test(NAME acceptance_short_bed_pressure_curve
-           COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize>
-                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/short-bed-pressure-curve.yaml
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/acceptance_short_bed
-                   -DWEIGHT_LO=0.93 -DWEIGHT_HI=1.03 -DLAW_LO=0.9 -DLAW_HI=1.0
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/coarse_bed_acceptance.cmake")
-  set_tests_properties(acceptance_short_bed_pressure_curve PROPERTIES PROCESSORS 2 TIMEOUT 1800 LABELS acceptance)
-  add_test(NAME validation_coarse_bed_pressure_curve
-           COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize>
-                   -DCASE=${PROJECT_SOURCE_DIR}/examples/coarse-bed-pressure-curve.yaml
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/validation_coarse_bed
-                   -DWEIGHT_LO=0.97 -DWEIGHT_HI=1.03 -DLAW_LO=0.9 -DLAW_HI=1.0
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/coarse_bed_acceptance.cmake")
-  set_tests_properties(validation_coarse_bed_pressure_curve PROPERTIES PROCESSORS 2 TIMEOUT 4500 LABELS validation)
+  foreach(_run "acceptance;short_bed;${CMAKE_CURRENT_SOURCE_DIR}/cases/short-bed-pressure-curve.yaml;0.93;1800"
+               "validation;coarse_bed;${PROJECT_SOURCE_DIR}/examples/coarse-bed-pressure-curve.yaml;0.97;4500")
+    list(GET _run 0 _label)
+    list(GET _run 1 _bed)
+    list(GET _run 2 _case)
+    list(GET _run 3 _weight_lo)
+    list(GET _run 4 _timeout)
+    add_test(NAME ${_label}_${_bed}_pressure_curve
+             COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize> -DCASE=${_case}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${_label}_${_bed}
+                     -DWEIGHT_LO=${_weight_lo} -DWEIGHT_HI=1.03 -DLAW_LO=0.9 -DLAW_HI=1.0
+                     -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/coarse_bed_acceptance.cmake")
+    set_tests_properties(${_label}_${_bed}_pressure_curve PROPERTIES PROCESSORS 2 TIMEOUT ${_timeout} LABELS ${_label})
+  endforeach()
 endif()
 add_test(NAME cli_run_missing_case COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
          "-DARGS=run;no-such-case.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_missing"
