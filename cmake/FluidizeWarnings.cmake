@@ -18,6 +18,11 @@ if(FLUIDIZE_CUDA)
   endif()
 else()
   target_compile_options(fluidize_options INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wpedantic)
+  # The laws combine their masks with & and | so that one expression serves bool masks (one item)
+  # and lane masks (core/simd.hpp); Clang flags & on two bools.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    target_compile_options(fluidize_options INTERFACE -Wno-bitwise-instead-of-logical)
+  endif()
   # Nothing reads errno: without this every sqrt carries a branch to libm for negative input.
   # No contraction into fused multiply-adds, even where a user's flags enable FMA: the host SIMD
   # lanes (core/lanes.hpp) must compute the scalar code's bits, and GCC contracts the two forms

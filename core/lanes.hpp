@@ -3,12 +3,12 @@
 // particles in lock-step (kernels/*_lanes.hpp). Built on the GCC vector extensions:
 // +, -, *, /, the square root and comparisons act lane by lane and are IEEE-exact like their
 // scalar forms, so with no fused multiply-add (Fluidize never enables FMA contraction) a lane
-// computes the very bits the scalar code computes. Host only, and GCC only, the compiler the
-// bitwise tests have run with (Clang 14 accepts the same extensions; untested here): device
-// builds (nvcc), Clang and other compilers get FLUIDIZE_HOST_LANES 0 and the scalar path.
+// computes the very bits the scalar code computes. Host only, with GCC or Clang (both run the
+// bitwise tests: the openmp and clang presets): device builds (nvcc) and other compilers get
+// FLUIDIZE_HOST_LANES 0 and the one-item forms.
 #include "core/mat3.hpp"
 
-#if !defined(__CUDACC__) && !defined(__HIPCC__) && defined(__GNUC__) && !defined(__clang__) && \
+#if !defined(__CUDACC__) && !defined(__HIPCC__) && defined(__GNUC__) && \
     defined(__x86_64__)
 #define FLUIDIZE_HOST_LANES 1
 #include <immintrin.h>

@@ -3,7 +3,7 @@
 source "$(dirname "$0")/common.sh"
 
 packages=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build g++ clang pkg-config
   libeigen3-dev libhdf5-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev
   python3-numpy python3-h5py python3-matplotlib

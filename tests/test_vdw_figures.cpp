@@ -150,8 +150,10 @@ TEST(VdwFigures, PotentialIsTheIntegralOfTheForce) {
     // differences of the one-value form at three gaps.
     for (std::size_t k : {std::size_t(0), curve.size() / 2, curve.size() - 1}) {
       const double h = curve[k].h, eps = 1e-4;
+      const double aspect_ratio = alpha;  // a structured binding: C++17 lambdas cannot capture it
       const auto U = [&](double x) {
-        return fluidize::interaction_potential(s.hamaker, s.potential_diameter, alpha, ContactMode::face_to_face, x);
+        return fluidize::interaction_potential(s.hamaker, s.potential_diameter, aspect_ratio,
+                                               ContactMode::face_to_face, x);
       };
       worst_single = std::max(worst_single, relative(U(h), curve[k].potential));
       const double slope = (U(h * (1 + eps)) - U(h * (1 - eps))) / (2 * eps * h);
