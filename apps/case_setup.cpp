@@ -16,7 +16,7 @@ CouplingSettings coupling_for(const CaseConfig& c, const DemParameters& p) {
   grid.nx = g.cells_x;
   grid.ny = g.cells_y;
   grid.nz = g.cells_z;
-  grid.h = {c.domain.width / g.cells_x, c.domain.thickness / g.cells_y, c.domain.height / g.cells_z};
+  grid.h = c.derived.gas_cell;
   grid.periodic_y = c.domain.periodic_y;
   s.gas.density = g.density;
   s.gas.viscosity = g.viscosity;

@@ -172,7 +172,7 @@ int CaseRun::start_or_resume() {
 
 TimeseriesRow CaseRun::row() const {
   TimeseriesRow r = dem_row(diag_, solver_.time(), solver_.step_count(), solver_.particles().size(),
-                            solver_.list_builds(), settle_.weight_scale());
+                            solver_.list_builds(), settle_.energy_per_weight(diag_));
   if (coupler_ && record_.active) set_gas_columns(r, coupler_->last());
   return r;
 }
@@ -294,7 +294,7 @@ int CaseRun::loop() {
 }
 
 int CaseRun::finish() {
-  const RunSummaryInput in{opt_,  config_, pc_,   case_hash_, solver_, diag_, settle_.weight_scale(),
+  const RunSummaryInput in{opt_,  config_, pc_,   case_hash_, solver_, diag_, settle_.energy_per_weight(diag_),
                            gas(), record_, sweep_};
   const RunEnd end{status_, exit_status_ != 0, wall_, solver_.step_count() - first_step_};
   {

@@ -56,7 +56,7 @@ JsonObject run_summary(const RunSummaryInput& in, const RunEnd& end) {
   summary.set("cohesion", cj);
   JsonObject dj;
   dj.set("kinetic_energy_J", diag.kinetic_energy)
-      .set("kinetic_energy_per_weight", diag.kinetic_energy / in.weight_scale)
+      .set("kinetic_energy_per_weight", in.kinetic_energy_per_weight)
       .set("max_speed_m_s", diag.max_speed)
       .set("contacts", diag.contacts)
       .set("wall_contacts", diag.wall_contacts)

@@ -26,7 +26,7 @@ struct RunSummaryInput {
   const std::string& case_hash;
   const DemSolver<Kokkos::DefaultExecutionSpace>& solver;
   const DemDiagnostics& diagnostics;
-  double weight_scale;                                      // the settle criterion's sum of m g d_p [J]
+  double kinetic_energy_per_weight;                         // the settle criterion's [-]
   const CfdDemCoupler<Kokkos::DefaultExecutionSpace>* gas;  // null without a gas section
   const GasPhaseRecord& gas_record;
   const GasSweep& sweep;

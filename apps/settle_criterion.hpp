@@ -27,8 +27,7 @@ class SettleCriterion {
     if (max_speed_ <= 0) max_speed_ = 1e-3 * std::sqrt(g * d_min);
   }
 
-  // The energy scale of the criterion: the sum over particles of m g d_p [J].
-  double weight_scale() const { return weight_scale_; }
+  // Kinetic energy over the criterion's energy scale, the sum over particles of m g d_p.
   double energy_per_weight(const DemDiagnostics& d) const { return d.kinetic_energy / weight_scale_; }
 
   bool at_rest(double time, const DemDiagnostics& d) const {

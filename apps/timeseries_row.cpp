@@ -58,12 +58,12 @@ bool written(Group g, bool gas, bool turbulent) {
 }  // namespace
 
 TimeseriesRow dem_row(const DemDiagnostics& d, double time, long long step, int particles, int list_builds,
-                      double weight_scale) {
+                      double kinetic_energy_per_weight) {
   TimeseriesRow r;
   r.time = time;
   r.step = double(step);
   r.kinetic_energy = d.kinetic_energy;
-  r.kinetic_energy_per_weight = d.kinetic_energy / weight_scale;
+  r.kinetic_energy_per_weight = kinetic_energy_per_weight;
   r.max_speed = d.max_speed;
   r.contacts = d.contacts;
   r.wall_contacts = d.wall_contacts;

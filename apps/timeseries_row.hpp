@@ -24,9 +24,9 @@ struct TimeseriesRow {
   double max_turbulent_viscosity_ratio = 0, turbulence_limited_cells = 0;
 };
 
-// The DEM part of a row. `weight_scale` is the settle criterion's sum of m g d_p.
+// The DEM part of a row; the kinetic energy per sum of m g d_p is the settle criterion's.
 TimeseriesRow dem_row(const DemDiagnostics& d, double time, long long step, int particles, int list_builds,
-                      double weight_scale);
+                      double kinetic_energy_per_weight);
 // The gas part of a row: the measurements of the last gas step.
 void set_gas_columns(TimeseriesRow& row, const CouplingMeasurement& m);
 

@@ -104,8 +104,8 @@ KOKKOS_FORCEINLINE_FUNCTION V transpose_times(const RotationOf<R>& a, const V& v
           a.m[0][2] * v.x + a.m[1][2] * v.y + a.m[2][2] * v.z};
 }
 
-KOKKOS_INLINE_FUNCTION Vec3 rotate(Quat q, Vec3 v) { return rotation_matrix(q) * v; }
-KOKKOS_INLINE_FUNCTION Vec3 rotate_inverse(Quat q, Vec3 v) { return transpose_times(rotation_matrix(q), v); }
+KOKKOS_INLINE_FUNCTION Vec3 rotate(Quat q, Vec3 v) { return times(rotation_of(q), v); }
+KOKKOS_INLINE_FUNCTION Vec3 rotate_inverse(Quat q, Vec3 v) { return transpose_times(rotation_of(q), v); }
 
 template <class View>
 KOKKOS_INLINE_FUNCTION Quat load_quat(const View& v, int i) {

@@ -119,6 +119,7 @@ struct DerivedConfig {
   TimeStepBounds time_step;      // at the impact speed of a fall from insertion_top
   double dt = 0;                 // the DEM time step [s]: time.dt, or safety_factor x the bound
   double h_max = 0;              // the van der Waals upper cut-off [m]; 0 without cohesion
+  Vec3 gas_cell;                 // the gas cells' size [m]; zero without gas
   double gas_dt = 0;             // dem_steps_per_gas_step x dt [s]; 0 without gas
   double probe_height = 0;       // the pressure drop's upper plane [m]; 0 without gas
 };

@@ -660,17 +660,23 @@ CaseConfig read_case(ReadContext& context, const YAML::Node& root) {
   throw CaseFileError(source + ": " + path + ": " + reason);
 }
 
-// Tip-to-tip length of a kind: twice its largest semi-axis.
-double particle_length(const ParticleKindConfig& k) {
-  const Shape s = k.semi_axes ? make_ellipsoid(k.semi_axes->x, k.semi_axes->y, k.semi_axes->z, k.density)
-                              : make_spheroid(k.diameter, k.aspect_ratio, k.density);
-  return 2 * s.bounding_radius;
+// The shape of a kind: its semi-axes when given, else the spheroid of its diameter and aspect ratio.
+Shape shape_of(const ParticleKindConfig& k) {
+  return k.semi_axes ? make_ellipsoid(k.semi_axes->x, k.semi_axes->y, k.semi_axes->z, k.density)
+                     : make_spheroid(k.diameter, k.aspect_ratio, k.density);
 }
 
+// Tip-to-tip length of a kind: twice its largest semi-axis.
+double particle_length(const ParticleKindConfig& k) { return 2 * shape_of(k).bounding_radius; }
+
 double smallest_semi_axis(const ParticleKindConfig& k) {
-  const Shape s = k.semi_axes ? make_ellipsoid(k.semi_axes->x, k.semi_axes->y, k.semi_axes->z, k.density)
-                              : make_spheroid(k.diameter, k.aspect_ratio, k.density);
+  const Shape s = shape_of(k);
   return std::min({s.semi_axes.x, s.semi_axes.y, s.semi_axes.z});
+}
+
+// The gas cells' size along x, y and z [m].
+Vec3 gas_cell_size(const CaseConfig& c) {
+  return {c.domain.width / c.gas.cells_x, c.domain.thickness / c.gas.cells_y, c.domain.height / c.gas.cells_z};
 }
 
 void check_combinations(const std::string& source, const CaseConfig& c) {
@@ -743,7 +749,8 @@ void check_combinations(const std::string& source, const CaseConfig& c) {
 
   if (c.gas.enabled) {
     const GasConfig& g = c.gas;
-    const double hx = d.width / g.cells_x, hy = d.thickness / g.cells_y, hz = d.height / g.cells_z;
+    const Vec3 cell = gas_cell_size(c);
+    const double hx = cell.x, hy = cell.y, hz = cell.z;
     const double narrowest = std::min({hx, g.cells_y > 1 ? hy : hx, hz});
     if (narrowest < length) {
       fail_at(source, "gas.cells",
@@ -804,9 +811,9 @@ double derive_h_max(const std::string& source, const CaseConfig& c, const std::v
 // The gas step K dt against the explicit terms' limits: viscosity nu dt sum(2/h^2) <= 1/2 and
 // advection U/eps dt / h <= 1/2 with eps = 0.3 (a dense bed's interstitial speed); the drag is
 // implicit and sets no limit. Each sweep level must last two gas steps.
-void check_gas_step(const std::string& source, const CaseConfig& c, double dt, double gas_dt) {
+void check_gas_step(const std::string& source, const CaseConfig& c, Vec3 cell, double dt, double gas_dt) {
   const GasConfig& g = c.gas;
-  const double hx = c.domain.width / g.cells_x, hy = c.domain.thickness / g.cells_y, hz = c.domain.height / g.cells_z;
+  const double hx = cell.x, hy = cell.y, hz = cell.z;
   const double nu = g.viscosity / g.density;
   double inverse_h2 = 1 / (hx * hx) + 1 / (hz * hz);
   if (g.cells_y > 1) inverse_h2 += 1 / (hy * hy);
@@ -839,8 +846,7 @@ DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
   DerivedConfig d;
   std::vector<int> counts;
   for (const ParticleKindConfig& k : c.particles) {
-    d.shapes.push_back(k.semi_axes ? make_ellipsoid(k.semi_axes->x, k.semi_axes->y, k.semi_axes->z, k.density)
-                                   : make_spheroid(k.diameter, k.aspect_ratio, k.density));
+    d.shapes.push_back(shape_of(k));
     counts.push_back(k.count);
   }
   Box box;
@@ -872,9 +878,10 @@ DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
   }
   d.h_max = derive_h_max(source, c, d.shapes);
   if (c.gas.enabled) {
+    d.gas_cell = gas_cell_size(c);
     d.gas_dt = c.gas.dem_steps_per_gas_step * d.dt;
     d.probe_height = c.gas.probe_height > 0 ? c.gas.probe_height : 0.9 * c.domain.height;
-    check_gas_step(source, c, d.dt, d.gas_dt);
+    check_gas_step(source, c, d.gas_cell, d.dt, d.gas_dt);
   }
   return d;
 }
