@@ -6,6 +6,8 @@
 // computes the very bits the scalar code computes. Host only, with GCC or Clang (both run the
 // bitwise tests: the openmp and clang presets): device builds (nvcc) and other compilers get
 // FLUIDIZE_HOST_LANES 0 and the one-item forms.
+#include <cstring>
+
 #include "core/mat3.hpp"
 
 #if !defined(__CUDACC__) && !defined(__HIPCC__) && defined(__GNUC__) && \
@@ -102,6 +104,23 @@ inline void set_lane(Symmetric& a, int k, const Mat3& m) {
   a.xy[k] = m(0, 1), a.xz[k] = m(0, 2), a.yz[k] = m(1, 2);
 }
 inline fluidize::Vec3 lane(const Vec3& a, int k) { return {a.x[k], a.y[k], a.z[k]}; }
+
+// n vectors of lanes laid out for reading one lane at a time. Reading lane k of a vector held in
+// a register, GCC stores the whole register to the stack again for every k; stored here once,
+// each read is one load.
+template <int n>
+struct LaneRows {
+  alignas(FLUIDIZE_LANE_BYTES) double at[n][width];
+
+  template <class... Rows>
+  explicit LaneRows(const Rows&... rows) {
+    static_assert(sizeof...(rows) == n, "one row per vector");
+    int j = 0;
+    ((std::memcpy(at[j++], &rows, sizeof(Real))), ...);
+  }
+  double operator()(int row, int k) const { return at[row][k]; }
+  fluidize::Vec3 vec3(int first_row, int k) const { return {at[first_row][k], at[first_row + 1][k], at[first_row + 2][k]}; }
+};
 
 }  // namespace fluidize::lanes
 #endif

@@ -110,16 +110,21 @@ struct KickAndDrift {
     const FirstHalfOf<lanes::Vec3, lanes::Quat> r =
         first_half(v0, f0, L0, t0, x0, q0, mass, inertia, spheres, dt, half_dt, small);
     if (lanes::any(~small)) return false;
-    SymmetricEntries<lanes::Real> A, Q;
-    if (frames.store_shape_matrices) frame_entries(r.q, semi_axes, A, Q);
+    const lanes::LaneRows<16> out(r.v.x, r.v.y, r.v.z, r.L.x, r.L.y, r.L.z, r.x.x, r.x.y, r.x.z, r.q.w, r.q.x, r.q.y,
+                                  r.q.z, r.w.x, r.w.y, r.w.z);
     for (int k = 0; k < lanes::width; ++k) {
       const int i = begin + k;
-      store3(v, i, lanes::lane(r.v, k));
-      store3(L, i, lanes::lane(r.L, k));
-      store3(x, i, box.wrap(lanes::lane(r.x, k)));
-      q(i, 0) = r.q.w[k], q(i, 1) = r.q.x[k], q(i, 2) = r.q.y[k], q(i, 3) = r.q.z[k];
-      store3(frames.angular_velocity, i, lanes::lane(r.w, k));
-      if (frames.store_shape_matrices) frames.store_entries(i, A, Q, k);
+      store3(v, i, out.vec3(0, k));
+      store3(L, i, out.vec3(3, k));
+      store3(x, i, box.wrap(out.vec3(6, k)));
+      q(i, 0) = out(9, k), q(i, 1) = out(10, k), q(i, 2) = out(11, k), q(i, 3) = out(12, k);
+      store3(frames.angular_velocity, i, out.vec3(13, k));
+    }
+    if (frames.store_shape_matrices) {
+      SymmetricEntries<lanes::Real> A, Q;
+      frame_entries(r.q, semi_axes, A, Q);
+      const lanes::LaneRows<12> entries(A.xx, A.yy, A.zz, A.xy, A.xz, A.yz, Q.xx, Q.yy, Q.zz, Q.xy, Q.xz, Q.yz);
+      for (int k = 0; k < lanes::width; ++k) frames.store_entries(begin + k, entries, k);
     }
     return true;
   }

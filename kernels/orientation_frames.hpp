@@ -25,22 +25,21 @@ struct OrientationFrames {
     if (store_shape_matrices) {
       SymmetricEntries<double> a, qm;
       frame_entries(q, s.semi_axes, a, qm);
-      store_entries(i, a, qm, 0);
+      store_entries(i, a, qm);
     }
     store3(angular_velocity, i, w);
   }
-  // Row i of A and Q from frame_entries of one body, or of lane k of a lane of bodies.
-  template <class R>
-  KOKKOS_FORCEINLINE_FUNCTION void store_entries(int i, const SymmetricEntries<R>& a, const SymmetricEntries<R>& qm,
-                                                 int k) const {
-    A(i, 0) = lane_of(a.xx, k), A(i, 1) = lane_of(a.yy, k), A(i, 2) = lane_of(a.zz, k);
-    A(i, 3) = lane_of(a.xy, k), A(i, 4) = lane_of(a.xz, k), A(i, 5) = lane_of(a.yz, k);
-    Q(i, 0) = lane_of(qm.xx, k), Q(i, 1) = lane_of(qm.yy, k), Q(i, 2) = lane_of(qm.zz, k);
-    Q(i, 3) = lane_of(qm.xy, k), Q(i, 4) = lane_of(qm.xz, k), Q(i, 5) = lane_of(qm.yz, k);
+  // Row i of A and Q, in frame_entries' order: xx, yy, zz, xy, xz, yz.
+  KOKKOS_INLINE_FUNCTION void store_entries(int i, const SymmetricEntries<double>& a,
+                                            const SymmetricEntries<double>& qm) const {
+    A(i, 0) = a.xx, A(i, 1) = a.yy, A(i, 2) = a.zz, A(i, 3) = a.xy, A(i, 4) = a.xz, A(i, 5) = a.yz;
+    Q(i, 0) = qm.xx, Q(i, 1) = qm.yy, Q(i, 2) = qm.zz, Q(i, 3) = qm.xy, Q(i, 4) = qm.xz, Q(i, 5) = qm.yz;
   }
-  KOKKOS_INLINE_FUNCTION static double lane_of(double x, int) { return x; }
 #if FLUIDIZE_HOST_LANES
-  static double lane_of(lanes::Real x, int k) { return x[k]; }
+  // Lane k of A's then Q's entries, in the same order.
+  void store_entries(int i, const lanes::LaneRows<12>& entries, int k) const {
+    for (int e = 0; e < 6; ++e) A(i, e) = entries(e, k), Q(i, e) = entries(6 + e, k);
+  }
 #endif
 };
 
