@@ -41,7 +41,7 @@ int run_vdw(const VdwOptions& o) {
   fs::create_directories(o.output_dir, ec);
   if (ec) {
     std::cerr << "fluidize vdw: " << o.output_dir << ": cannot create the directory: " << ec.message() << "\n";
-    return exit_failure;
+    return exit_usage;
   }
   VdwFigureSettings s;
   s.hamaker = o.hamaker;

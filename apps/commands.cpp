@@ -20,6 +20,8 @@ void register_commands(CLI::App& app, Commands& commands) {
   commands.run->add_option("--max-steps", r.max_steps, "Stop with a checkpoint once this step is reached")
       ->check(CLI::NonNegativeNumber);
   commands.run->add_flag("-q,--quiet", r.quiet, "No progress lines");
+  commands.run->add_flag("--overwrite", r.overwrite,
+                         "Replace the results of an earlier run (or, with --restart, of another case) in the output directory");
 
   commands.bench = app.add_subcommand("bench", "Particle-steps/s on a settled dense bed per shape (threads: OMP_NUM_THREADS)");
   BenchOptions& b = commands.bench_options;
@@ -54,12 +56,12 @@ bool is_subcommand(const CLI::App& app, const std::string& name) {
   return false;
 }
 
-int run_selected(CLI::App& app, Commands& commands) {
+int run_selected(CLI::App& app, Commands& commands, int& kokkos_argc, char** kokkos_argv) {
   (void)app;
   // Threads stay on their cores unless the user chose otherwise (Kokkos warns when unset).
   setenv("OMP_PROC_BIND", "spread", 0);
   setenv("OMP_PLACES", "threads", 0);
-  Kokkos::ScopeGuard kokkos_scope;
+  Kokkos::ScopeGuard kokkos_scope(kokkos_argc, kokkos_argv);
   try {
     if (commands.info->parsed()) return run_info();
     if (commands.run->parsed()) return run_case(commands.run_options);

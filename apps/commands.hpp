@@ -42,9 +42,9 @@ void register_commands(CLI::App& app, Commands& commands);
 
 bool is_subcommand(const CLI::App& app, const std::string& name);
 
-// Initialises Kokkos (threads from OMP_NUM_THREADS or --kokkos-num-threads), runs the chosen
+// Initialises Kokkos with its own options (threads from OMP_NUM_THREADS or --kokkos-threads), runs the chosen
 // subcommand and returns the process exit status.
-int run_selected(CLI::App& app, Commands& commands);
+int run_selected(CLI::App& app, Commands& commands, int& kokkos_argc, char** kokkos_argv);
 
 int run_info();
 int run_bench(const BenchOptions& options);

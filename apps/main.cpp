@@ -2,13 +2,24 @@
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "apps/cli_errors.hpp"
 #include "apps/commands.hpp"
 #include "fluidize_version.hpp"
 
 int main(int argc, char** argv) {
+  // Kokkos's own options (--kokkos-threads=N, ...) may stand anywhere; they go to Kokkos, the
+  // rest to the command line below.
+  std::vector<char*> kokkos_args{argv[0]}, args{argv[0]};
+  for (int k = 1; k < argc; ++k) (std::string(argv[k]).rfind("--kokkos-", 0) == 0 ? kokkos_args : args).push_back(argv[k]);
+  argc = static_cast<int>(args.size());
+  argv = args.data();
+
   CLI::App app{"Fluidize: CFD-DEM of gas fluidization of fine ellipsoidal particles"};
+  app.footer(std::string("Threads: OMP_NUM_THREADS, or --kokkos-threads=N anywhere on the line.\n") +
+             fluidize::cli::exit_status_table);
   app.set_version_flag("--version", std::string(fluidize::version) + " (" + fluidize::git_commit + ")");
   app.require_subcommand(1);
   app.fallthrough(false);
@@ -32,5 +43,6 @@ int main(int argc, char** argv) {
     std::cerr << "fluidize: " << e.what() << "\nRun 'fluidize --help' for the list of subcommands.\n";
     return fluidize::cli::exit_usage;
   }
-  return fluidize::cli::run_selected(app, commands);
+  int kokkos_argc = static_cast<int>(kokkos_args.size());
+  return fluidize::cli::run_selected(app, commands, kokkos_argc, kokkos_args.data());
 }

@@ -5,16 +5,17 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
 #include "apps/case_setup.hpp"
+#include "apps/cli_errors.hpp"
 #include "apps/dem_checkpoint.hpp"
 #include "apps/gas_state_io.hpp"
 #include "apps/gas_sweep.hpp"
 #include "apps/progress_line.hpp"
+#include "apps/restart_validation.hpp"
 #include "apps/run_guards.hpp"
 #include "apps/run_outputs.hpp"
 #include "apps/run_summary.hpp"
@@ -22,6 +23,8 @@
 #include "coupling/coupled_step.hpp"
 #include "io/case_file.hpp"
 #include "io/file_hash.hpp"
+#include "io/file_write.hpp"
+#include "io/output_directory.hpp"
 
 namespace fluidize {
 
@@ -83,6 +86,8 @@ class CaseRun {
   void stop_for_inspection(const std::string& what);
 
   const RunOptions& opt_;
+  std::optional<Checkpoint> restart_;
+  std::optional<OutputDirectory> directory_;
   CaseConfig config_;
   PreparedCase pc_;
   std::string case_hash_;
@@ -99,23 +104,40 @@ class CaseRun {
   int last_outside_ = 0;
   std::string status_ = "end_time_reached";
   int exit_status_ = 0;
+  int stopped_by_ = 0;  // the signal that stopped the run, or 0
   double wall_ = 0;
 };
 
 int CaseRun::set_up() {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(opt_.output_dir, ec);
-  if (ec) {
-    std::cerr << "fluidize: cannot create output directory '" << opt_.output_dir << "': " << ec.message()
-              << "\n";
-    return 1;
+  // The restart's checkpoint first: the output directory is claimed (and with --overwrite
+  // emptied) only for a checkpoint of this case.
+  if (!opt_.restart_path.empty()) {
+    try {
+      restart_ = read_checkpoint(opt_.restart_path);
+    } catch (const std::exception& e) {
+      std::cerr << "fluidize: --restart: " << e.what() << "\n";
+      return cli::exit_usage;
+    }
+    const auto hash = restart_->text_attributes.find("case_sha256");
+    if (hash == restart_->text_attributes.end() || hash->second != case_hash_) {
+      std::cerr << "fluidize: " << opt_.restart_path << ": the checkpoint was written for a different case file "
+                << "(its sha256 differs from " << opt_.case_path << "'s); restart with the same case\n";
+      return cli::exit_usage;
+    }
+  }
+  try {
+    directory_.emplace(
+        OutputClaim{opt_.output_dir, case_hash_, opt_.case_path, !opt_.restart_path.empty(), opt_.overwrite});
+  } catch (const OutputDirectoryError& e) {
+    std::cerr << "fluidize: " << e.what() << "\n";
+    return cli::exit_usage;
   }
   try {
     if (pc_.coupling) coupler_.emplace(*pc_.coupling, solver_);
   } catch (const std::exception& e) {
     std::cerr << "fluidize: " << opt_.case_path << ": gas: " << e.what() << "\n";
-    return 2;
+    return cli::exit_usage;
   }
   step_.emplace(solver_, gas());
   if (coupler_ && !config_.gas.sweep_velocities.empty())
@@ -128,44 +150,53 @@ int CaseRun::set_up() {
 }
 
 int CaseRun::start_or_resume() {
-  try {
-    if (!opt_.restart_path.empty()) {
-      const Checkpoint ck = read_checkpoint(opt_.restart_path);
-      const auto hash = ck.text_attributes.find("case_sha256");
-      if (hash == ck.text_attributes.end() || hash->second != case_hash_) {
-        std::cerr << "fluidize: " << opt_.restart_path
-                  << ": the checkpoint was written for a different case file "
-                  << "(its sha256 differs from " << opt_.case_path << "'s); restart with the same case\n";
-        return 2;
-      }
+  if (restart_) {
+    try {  // the checkpoint's state, checked before any of it is used
+      const Checkpoint& ck = *restart_;
       if (coupler_) {
         CouplingHostState gas_state;
         if (read_gas_state(ck, gas_state, record_)) {
+          validate_restart_state(gas_state);
           coupler_->restore(gas_state);
           if (sweep_.active())
             coupler_->set_superficial_velocity(sweep_.velocity_after(coupler_->gas().steps()));
         }
         if (record_.active) step_->resume_gas(record_.start_step);
       }
-      solver_.restart_from(from_checkpoint(ck));
+      const DemHostState dem = from_checkpoint(ck);
+      validate_restart_state(dem, static_cast<int>(pc_.shapes.size()));
+      solver_.restart_from(dem);
+    } catch (const std::exception& e) {
+      std::cerr << "fluidize: " << opt_.restart_path << ": " << e.what() << "\n";
+      return cli::exit_usage;
+    }
+  } else {
+    try {
+      if (coupler_ && config_.gas.start == GasStart::immediately) start_gas_now();
+      solver_.initialize();
+    } catch (const std::exception& e) {
+      std::cerr << "fluidize: " << opt_.case_path << ": " << e.what() << "\n";
+      return cli::exit_usage;
+    }
+  }
+  try {
+    if (restart_) {
       outputs_->resume(solver_.time());
       std::cerr << "fluidize: restarted from " << opt_.restart_path << " at step " << solver_.step_count()
                 << " (t = " << solver_.time() << " s)\n";
     } else {
-      if (coupler_ && config_.gas.start == GasStart::immediately) start_gas_now();
-      solver_.initialize();
       outputs_->start();
+    }
+    first_step_ = solver_.step_count();
+    diag_ = solver_.diagnostics();
+    last_outside_ = diag_.outside_domain;
+    if (first_step_ == 0) {
+      outputs_->write_row(row());
+      outputs_->write_snapshot(solver_, gas_for_snapshot());
     }
   } catch (const std::exception& e) {
     std::cerr << "fluidize: " << e.what() << "\n";
-    return 2;
-  }
-  first_step_ = solver_.step_count();
-  diag_ = solver_.diagnostics();
-  last_outside_ = diag_.outside_domain;
-  if (first_step_ == 0) {
-    outputs_->write_row(row());
-    outputs_->write_snapshot(solver_, gas_for_snapshot());
+    return cli::exit_failure;
   }
   return 0;
 }
@@ -244,6 +275,10 @@ int CaseRun::loop() {
   const auto wall_start = std::chrono::steady_clock::now();
   try {
     while (solver_.step_count() < cadence_.end) {
+      if (opt_.max_steps >= 0 && solver_.step_count() >= opt_.max_steps) {  // a restart at the limit
+        status_ = "stopped_max_steps";
+        break;
+      }
       const bool gas_step = step_->advance();
       const long long step = solver_.step_count();
       if (gas_step && !after_gas_step()) break;
@@ -266,6 +301,7 @@ int CaseRun::loop() {
       if (cadence_.checkpoint && step % cadence_.checkpoint == 0)
         outputs_->write_checkpoint(outputs_->checkpoint_path(), solver_, gas(), record_);
       if (stop_signal) {
+        stopped_by_ = stop_signal;
         status_ = stop_signal == SIGINT ? "interrupted_sigint" : "interrupted_sigterm";
         break;
       }
@@ -285,7 +321,7 @@ int CaseRun::loop() {
     }
   } catch (const std::exception& e) {
     std::cerr << "fluidize: error at step " << solver_.step_count() << ": " << e.what() << "\n";
-    return 1;
+    return cli::exit_failure;
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -297,9 +333,11 @@ int CaseRun::finish() {
   const RunSummaryInput in{opt_,  config_, pc_,   case_hash_, solver_, diag_, settle_.energy_per_weight(diag_),
                            gas(), record_, sweep_};
   const RunEnd end{status_, exit_status_ != 0, wall_, solver_.step_count() - first_step_};
-  {
-    std::ofstream js(outputs_->directory() / "summary.json");
-    js << run_summary(in, end).dump() << "\n";
+  try {
+    write_file_atomically((outputs_->directory() / "summary.json").string(), run_summary(in, end).dump() + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "fluidize: summary.json: " << e.what() << "\n";
+    return cli::exit_failure;
   }
   std::cerr << "fluidize: " << status_ << " at step " << solver_.step_count() << " (t = " << solver_.time()
             << " s) after " << wall_ << " s wall\n";
@@ -309,6 +347,7 @@ int CaseRun::finish() {
   if (status_.rfind("interrupted", 0) == 0 || status_ == "stopped_max_steps")
     std::cout << "continue with: fluidize run " << opt_.case_path << " -o " << opt_.output_dir
               << " --restart " << outputs_->checkpoint_path() << "\n";
+  if (exit_status_ == 0 && stopped_by_ != 0) return cli::exit_signal_base + stopped_by_;
   return exit_status_;
 }
 
@@ -322,10 +361,10 @@ int run_case(const RunOptions& opt) {
     pc = prepare_case(config);
   } catch (const CaseFileError& e) {
     std::cerr << "fluidize: " << e.what() << "\n";
-    return 2;
+    return cli::exit_usage;
   } catch (const std::exception& e) {
     std::cerr << "fluidize: " << opt.case_path << ": " << e.what() << "\n";
-    return 2;
+    return cli::exit_usage;
   }
   CaseRun run(opt, std::move(config), std::move(pc));
   if (const int rc = run.set_up()) return rc;

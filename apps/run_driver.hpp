@@ -11,10 +11,10 @@ struct RunOptions {
   std::string restart_path;   // empty: a fresh run
   long long max_steps = -1;   // stop (with a checkpoint) once this step is reached; < 0: no limit
   bool quiet = false;         // no progress lines
+  bool overwrite = false;     // an earlier run's (or another case's) results in output_dir may be replaced
 };
 
-// Returns the exit status: 0 done (or stopped cleanly by a signal or max_steps, with a
-// checkpoint), 1 the run failed (a guard fired, I/O failed), 2 bad input.
+// Returns the exit status of apps/cli_errors.hpp.
 int run_case(const RunOptions& options);
 
 }  // namespace fluidize

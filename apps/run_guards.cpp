@@ -14,7 +14,7 @@ std::string dem_guard_failure(const DemDiagnostics& d, const DemSolver<Kokkos::D
   if (non_finite) {
     auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().id);
     os << "particle " << id(d.first_non_finite)
-       << " has a non-finite position, velocity or force. Likely cause: the time step (dt = " << pc.params.dt
+       << " has a non-finite position, velocity, force, orientation, angular momentum or torque. Likely cause: the time step (dt = " << pc.params.dt
        << " s, safe bound " << pc.bounds.max_dt
        << " s) is too large for the contact stiffness (E = " << c.material.youngs_modulus
        << " Pa), or a particle was inserted overlapping.";
@@ -32,8 +32,8 @@ std::string dem_guard_failure(const DemDiagnostics& d, const DemSolver<Kokkos::D
 
 std::string gas_guard_failure(const CouplingMeasurement& m) {
   std::ostringstream os;
-  if (!std::isfinite(m.pressure_drop) || !std::isfinite(m.gas_force_z))
-    os << "the gas state became non-finite";
+  if (m.non_finite_gas_values > 0 || !std::isfinite(m.pressure_drop) || !std::isfinite(m.gas_force_z))
+    os << "the gas state became non-finite (" << m.non_finite_gas_values << " field values)";
   else if (!m.step.cg_converged)
     os << "the pressure solve did not converge (relative residual " << m.step.cg_relative_residual
        << " after " << m.step.cg_iterations << " iterations; gas.pressure_tolerance)";

@@ -1,7 +1,9 @@
 #include "apps/vdw_figures.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -76,10 +78,11 @@ struct CsvFile {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file;
   std::string path;
   explicit CsvFile(const std::string& p) : file(std::fopen(p.c_str(), "w"), &std::fclose), path(p) {
-    if (!file) throw std::runtime_error(path + ": cannot write");
+    if (!file) throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
   }
   void finish() {
-    if (std::fflush(file.get()) != 0 || std::ferror(file.get())) throw std::runtime_error(path + ": write error");
+    if (std::fflush(file.get()) != 0 || std::ferror(file.get()))
+      throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
   }
 };
 

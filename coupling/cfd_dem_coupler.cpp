@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/backends.hpp"
+#include "core/kokkos_compat.hpp"
 #include "kernels/parallel/deterministic_sum.hpp"
 
 namespace fluidize {
@@ -25,6 +26,16 @@ void from_host(const View& v, const std::vector<double>& values, const char* nam
   auto h = Kokkos::create_mirror_view(v);
   for (std::size_t k = 0; k < values.size(); ++k) h.data()[k] = values[k];
   Kokkos::deep_copy(v, h);
+}
+
+// The entries of a field that are NaN or infinite (an integer sum: the same for any thread count).
+template <class ExecSpace, class View>
+int count_non_finite(const View& v) {
+  int count = 0;
+  Kokkos::parallel_reduce(
+      "cfd_dem::count_non_finite", Kokkos::RangePolicy<ExecSpace>(0, v.extent(0)),
+      KOKKOS_LAMBDA(const int c, int& sum) { sum += kx::isfinite(v(c)) ? 0 : 1; }, count);
+  return count;
 }
 
 }  // namespace
@@ -70,6 +81,12 @@ void CfdDemCoupler<ExecSpace>::couple() {
   gas_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   last_ = measure();
   last_.step = report;
+  last_.non_finite_gas_values = count_non_finite<ExecSpace>(gas_.porosity()) +
+                                count_non_finite<ExecSpace>(gas_.pressure());
+  for (int d = 0; d < 3; ++d) last_.non_finite_gas_values += count_non_finite<ExecSpace>(gas_.face_velocity(d));
+  if (const auto* t = gas_.turbulence())
+    last_.non_finite_gas_values +=
+        count_non_finite<ExecSpace>(t->kinetic_energy()) + count_non_finite<ExecSpace>(t->dissipation());
 }
 
 // The DEM's stored force already holds the previous external force: swap it for the new one, so

@@ -29,6 +29,7 @@ struct CouplingMeasurement {
   double bed_height = 0;             // twice the mean particle height above the floor [m]
   double bed_porosity = 0;           // 1 - particle volume / (width thickness bed_height)
   double momentum_imbalance = 0;     // |sum on particles + sum on gas| / |sum on particles| [-]
+  int non_finite_gas_values = 0;     // NaN or infinite entries of the gas fields (eps, p, u, k, epsilon)
   GasStepReport step;
 };
 

@@ -2,7 +2,9 @@ add_library(fluidize_io
   case_file.cpp
   checkpoint.cpp
   file_hash.cpp
+  file_write.cpp
   json_writer.cpp
+  output_directory.cpp
   snapshot_writer.cpp
   timeseries.cpp
 )

@@ -840,6 +840,60 @@ void check_gas_step(const std::string& source, const CaseConfig& c, Vec3 cell, d
     }
 }
 
+// Masses and moments of inertia must be normal numbers: a density or size at the edge of the
+// double range underflows them to zero (or overflows them), and every later division fails.
+void check_shapes_representable(const std::string& source, const CaseConfig& c, const std::vector<Shape>& shapes) {
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    const Shape& s = shapes[k];
+    const bool normal = std::isnormal(s.mass) && std::isnormal(s.inertia.x) && std::isnormal(s.inertia.y) &&
+                        std::isnormal(s.inertia.z) && std::isfinite(s.mass * norm(c.gravity));
+    if (!normal)
+      fail_at(source, "particles[" + std::to_string(k) + "].density",
+              "with the particle's size it gives a mass of " + format_number(s.mass) + " kg and moments of inertia (" +
+                  format_number(s.inertia.x) + ", " + format_number(s.inertia.y) + ", " + format_number(s.inertia.z) +
+                  ") kg m^2, outside the range of double precision");
+  }
+}
+
+// A step must not carry a particle at the impact speed further than its smallest semi-axis:
+// with a step that long the contact is missed (a Young's modulus near zero derives one).
+void check_step_per_distance(const std::string& source, const CaseConfig& c, const DerivedConfig& d, double impact) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const Shape& s : d.shapes) smallest = std::min({smallest, s.semi_axes.x, s.semi_axes.y, s.semi_axes.z});
+  if (impact * d.dt <= smallest) return;
+  std::ostringstream os;
+  os << "dt = " << d.dt << " s carries a particle at the impact speed " << impact << " m/s " << impact * d.dt
+     << " m in one step, more than the smallest semi-axis " << smallest << " m; "
+     << (c.time.dt ? "use a smaller dt" : "the contacts are far too soft for the particles' mass (against particles[].density)");
+  fail_at(source, c.time.dt ? "time.dt" : "material.youngs_modulus", os.str());
+}
+
+// Times and intervals become step counts of dt (long long); above this many steps a count is
+// refused, so it can neither overflow nor stand for a run that cannot finish.
+constexpr double max_step_count = 1e13;
+
+void check_step_counts(const std::string& source, const CaseConfig& c, double dt) {
+  const std::pair<const char*, double> times[] = {{"time.end_time", c.time.end_time},
+                                                  {"settle.check_interval", c.settle.check_interval},
+                                                  {"output.timeseries_interval", c.output.timeseries_interval},
+                                                  {"output.snapshot_interval", c.output.snapshot_interval},
+                                                  {"output.checkpoint_interval", c.output.checkpoint_interval}};
+  for (const auto& [key, seconds] : times) {
+    const double steps = seconds / dt;
+    if (steps <= max_step_count) continue;
+    std::ostringstream os;
+    os << seconds << " s is " << steps << " steps of dt = " << dt << " s, above the limit of " << max_step_count
+       << " steps";
+    if (std::string(key) == "time.end_time") os << (c.time.dt ? "; check time.dt" : "");
+    fail_at(source, key, os.str());
+  }
+  if (!c.gas.enabled) return;
+  for (double hold : c.gas.sweep_hold_times)
+    if (hold / (c.gas.dem_steps_per_gas_step * dt) > max_step_count)
+      fail_at(source, "gas.sweep.hold_time",
+              format_number(hold) + " s is more than " + format_number(max_step_count) + " gas steps");
+}
+
 // Shapes, the insertion region, the time step and its bounds (the fastest impact: a fall from the
 // top of the insertion region plus the initial speed), h_max, and the gas step.
 DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
@@ -863,7 +917,18 @@ DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
   d.insertion_top = region.top;
   const double fall = region.top - box.lo.z;
   const double impact = std::sqrt(2 * norm(c.gravity) * std::max(fall, 0.0)) + c.insertion.initial_speed;
+  // Far beyond any bed (sound speed in air is 343 m/s); it would derive a step of nothing.
+  if (!(impact <= 1000))
+    fail_at(source, "gravity",
+            "a fall from the top of the insertion region (with insertion.initial_speed) reaches " +
+                format_number(impact) + " m/s, above 1000 m/s");
+  check_shapes_representable(source, c, d.shapes);
   d.time_step = time_step_bounds(d.shapes, c.material, impact);
+  if (!std::isfinite(impact) || !(std::isnormal(d.time_step.critical_time) && d.time_step.critical_time > 0))
+    fail_at(source, "material.youngs_modulus",
+            "with material.density, the particle sizes and gravity it gives a time-step bound of " +
+                format_number(d.time_step.critical_time) + " s (impact speed " + format_number(impact) +
+                " m/s), not a usable positive number; check those values");
   if (c.time.dt) {
     if (*c.time.dt > d.time_step.max_dt) {
       std::ostringstream os;
@@ -876,6 +941,8 @@ DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
   } else {
     d.dt = c.time.safety_factor * d.time_step.critical_time;
   }
+  check_step_per_distance(source, c, d, impact);
+  check_step_counts(source, c, d.dt);
   d.h_max = derive_h_max(source, c, d.shapes);
   if (c.gas.enabled) {
     d.gas_cell = gas_cell_size(c);

@@ -1,12 +1,10 @@
 #include "io/checkpoint.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/file_write.hpp"
 #include "io/hdf5_file.hpp"
 
 namespace fluidize {
@@ -29,17 +27,10 @@ void require_valid_name(const std::string& name, const char* kind) {
   }
 }
 
-// HDF5 closes files without fsync; without it a power cut after the rename could leave an empty file.
-void sync_to_disk(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) throw std::runtime_error("checkpoint '" + path + "': cannot reopen to sync it to disk");
-  const int status = ::fsync(fd);
-  ::close(fd);
-  if (status != 0) throw std::runtime_error("checkpoint '" + path + "': fsync failed");
-}
-
-void write_contents(const std::string& path, const Checkpoint& checkpoint) {
-  h5::Node file = h5::create_file(path);
+// The file's bytes, built in memory.
+std::string file_contents(const std::string& path, const Checkpoint& checkpoint) {
+  h5::FileInMemory image(path);
+  h5::Node& file = image.root();
   file.write_text_attribute("format", format_name);
   file.write_attribute("format_version", format_version);
   {
@@ -77,7 +68,7 @@ void write_contents(const std::string& path, const Checkpoint& checkpoint) {
       group.write_dataset(name, values);
     }
   }
-  file.close();
+  return image.finish();
 }
 
 template <class T>
@@ -100,19 +91,9 @@ void read_arrays(const h5::Node& file, const char* group_name, std::map<std::str
 
 }  // namespace
 
+// Synced to disk before the rename: a power cut after it must not leave an empty checkpoint.
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint) {
-  const std::string temporary = path + ".tmp";
-  try {
-    write_contents(temporary, checkpoint);
-    sync_to_disk(temporary);
-  } catch (...) {
-    std::remove(temporary.c_str());
-    throw;
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error("checkpoint '" + path + "': cannot rename '" + temporary + "' over it");
-  }
+  write_file_atomically(path, file_contents(path, checkpoint), /*sync=*/true);
 }
 
 Checkpoint read_checkpoint(const std::string& path) {

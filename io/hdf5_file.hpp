@@ -4,6 +4,9 @@
 // reason, and HDF5's automatic error-stack printing is switched off.
 #include <hdf5.h>
 
+#include <cstdlib>
+#include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -297,15 +300,92 @@ class Node {
   std::string file_;
 };
 
-// A new file (truncating any old one) in the 1.8+ format: attributes over 64 KiB (long text) need it.
-inline Node create_file(const std::string& path) {
-  silence_error_printing();
-  Handle access(check_id(H5Pcreate(H5P_FILE_ACCESS), path, "creating file access properties"), H5Pclose);
-  check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), path, "selecting the file format");
-  return {Handle(check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), path, "creating"),
-                 H5Fclose),
-          path};
+namespace detail {
+// The core driver's buffer, kept when HDF5 closes the file (file image callbacks) so that the
+// bytes are those of a finished file: H5Fget_file_image of a still open 1.8-format file gives a
+// superblock whose checksum does not match (HDF5 1.10).
+struct ImageBuffer {
+  void* bytes = nullptr;
+  std::size_t size = 0;
+};
+inline void* image_malloc(std::size_t size, H5FD_file_image_op_t, void* u) {
+  auto* b = static_cast<ImageBuffer*>(u);
+  b->bytes = std::malloc(size);
+  b->size = b->bytes ? size : 0;
+  return b->bytes;
 }
+inline void* image_memcpy(void* to, const void* from, std::size_t size, H5FD_file_image_op_t, void*) {
+  return std::memcpy(to, from, size);
+}
+inline void* image_realloc(void* p, std::size_t size, H5FD_file_image_op_t, void* u) {
+  auto* b = static_cast<ImageBuffer*>(u);
+  void* grown = std::realloc(p, size);
+  if (grown) b->bytes = grown, b->size = size;
+  return grown;
+}
+inline herr_t image_free(void* p, H5FD_file_image_op_t op, void* u) {
+  auto* b = static_cast<ImageBuffer*>(u);
+  if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE && p == b->bytes) return 0;  // kept for FileInMemory::finish
+  if (p == b->bytes) b->bytes = nullptr, b->size = 0;
+  std::free(p);
+  return 0;
+}
+inline void* image_udata_copy(void* u) { return u; }
+inline herr_t image_udata_free(void*) { return 0; }
+}  // namespace detail
+
+// A new file in the 1.8+ format (attributes over 64 KiB, long text, need it), built in memory by
+// HDF5's core driver without a backing store: the library never writes to disk, so a full disk
+// shows in the caller's checked write of finish()'s bytes (io/file_write.hpp), not in a failed
+// close, after which HDF5 1.10 could crash at exit. `path` names the file in messages.
+class FileInMemory {
+ public:
+  explicit FileInMemory(const std::string& path)
+      : buffer_(std::make_unique<detail::ImageBuffer>()), root_(create(path, buffer_.get())) {}
+  FileInMemory(const FileInMemory&) = delete;
+  FileInMemory& operator=(const FileInMemory&) = delete;
+  // Closed before the buffer is freed: the close still writes into it.
+  ~FileInMemory() {
+    try {
+      root_.close();
+    } catch (const std::exception&) {  // an error path already: the file is abandoned
+    }
+    std::free(buffer_->bytes);
+  }
+
+  Node& root() { return root_; }
+  // Closes the file, which HDF5 finishes in memory, and returns its bytes (padded with zeros to
+  // the driver's allocation increment, which readers ignore).
+  std::string finish() {
+    root_.close();
+    std::string bytes(static_cast<const char*>(buffer_->bytes), buffer_->size);
+    std::free(buffer_->bytes);
+    buffer_->bytes = nullptr;
+    return bytes;
+  }
+
+ private:
+  static Node create(const std::string& path, detail::ImageBuffer* buffer) {
+    silence_error_printing();
+    Handle access(check_id(H5Pcreate(H5P_FILE_ACCESS), path, "creating file access properties"), H5Pclose);
+    check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), path, "selecting the file format");
+    check(H5Pset_fapl_core(access.get(), 4096, 0), path, "selecting the in-memory driver");
+    H5FD_file_image_callbacks_t callbacks = {detail::image_malloc,     detail::image_memcpy,
+                                             detail::image_realloc,    detail::image_free,
+                                             detail::image_udata_copy, detail::image_udata_free,
+                                             buffer};
+    check(H5Pset_file_image_callbacks(access.get(), &callbacks), path, "setting the file image callbacks");
+    // Under a name no file has: the core driver reads an existing file of its name into memory
+    // first, even to truncate it, and that image would leak through the callbacks.
+    const std::string name = path + ".in-memory";
+    return {Handle(check_id(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), path, "creating"),
+                   H5Fclose),
+            path};
+  }
+
+  std::unique_ptr<detail::ImageBuffer> buffer_;
+  Node root_;
+};
 
 // Opens an existing file read-only, saying whether it is missing or not HDF5 at all.
 inline Node open_file_read(const std::string& path) {

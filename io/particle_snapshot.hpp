@@ -82,5 +82,7 @@ class SnapshotWriter {
 
 // The name of snapshot `index` inside its directory: particles_000042.h5.
 std::string snapshot_file_name(int index);
+// Whether `name` is a snapshot file's or the series' XDMF index's.
+bool is_snapshot_series_file(const std::string& name);
 
 }  // namespace fluidize

@@ -1,12 +1,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <locale>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/quaternion.hpp"
+#include "io/file_write.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/particle_snapshot.hpp"
 
@@ -129,9 +129,11 @@ std::vector<double> axes_tensors(const ParticleSnapshot& s) {
   return tensors;
 }
 
-void write_snapshot_file(const std::string& path, const ParticleSnapshot& s) {
+// The snapshot file's bytes, built in memory.
+std::string snapshot_file_contents(const std::string& path, const ParticleSnapshot& s) {
   const hsize_t n = s.size();
-  h5::Node file = h5::create_file(path);
+  h5::FileInMemory image(path);
+  h5::Node& file = image.root();
   file.write_attribute("time", s.time);
   file.write_attribute("step", s.step);
   file.write_dataset("id", {n}, s.id.data());
@@ -161,16 +163,7 @@ void write_snapshot_file(const std::string& path, const ParticleSnapshot& s) {
     file.write_dataset("gas_grid_origin", {3}, g.origin);
     file.write_dataset("gas_grid_spacing", {3}, g.spacing);
   }
-  file.close();
-}
-
-void replace_file(const std::string& temporary, const std::string& path) {
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) {
-    fs::remove(temporary, error);
-    throw std::runtime_error("cannot rename '" + temporary + "' to '" + path + "'");
-  }
+  return image.finish();
 }
 
 std::string data_item(const std::string& file, const char* dataset, std::size_t n, int components,
@@ -189,6 +182,10 @@ std::string snapshot_file_name(int index) {
   char digits[16];
   std::snprintf(digits, sizeof digits, "%06d", index);
   return file_prefix + std::string(digits) + file_suffix;
+}
+
+bool is_snapshot_series_file(const std::string& name) {
+  return parse_snapshot_index(name) >= 0 || name == xdmf_name;
 }
 
 SnapshotWriter::SnapshotWriter(std::string directory, std::vector<Entry> entries)
@@ -254,15 +251,7 @@ void SnapshotWriter::write(const ParticleSnapshot& snapshot) {
   validate(snapshot);
   const int index = entries_.empty() ? 0 : entries_.back().index + 1;
   const std::string path = (fs::path(directory_) / snapshot_file_name(index)).string();
-  const std::string temporary = path + ".tmp";
-  try {
-    write_snapshot_file(temporary, snapshot);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw;
-  }
-  replace_file(temporary, path);
+  write_file_atomically(path, snapshot_file_contents(path, snapshot));
   Entry entry{index, snapshot.time, snapshot.step, snapshot.size()};
   entry.gas_cells[0] = snapshot.gas.nx;
   entry.gas_cells[1] = snapshot.gas.ny;
@@ -337,15 +326,7 @@ void SnapshotWriter::write_xdmf() const {
       << "</Xdmf>\n";
 
   // ParaView may be watching the file: replace it whole, never show a half-written one.
-  const std::string path = xdmf_path();
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    file << out.str();
-    file.close();
-    if (!file) throw std::runtime_error("cannot write '" + temporary + "'");
-  }
-  replace_file(temporary, path);
+  write_file_atomically(xdmf_path(), out.str());
 }
 
 }  // namespace fluidize

@@ -1,6 +1,10 @@
 #include "io/timeseries.hpp"
 
+#include "io/file_write.hpp"
+
+#include <cerrno>
 #include <filesystem>
+#include <fstream>
 #include <locale>
 #include <sstream>
 #include <stdexcept>
@@ -33,7 +37,7 @@ bool parse_time(const std::string& row, double& time) {
 
 std::string read_whole_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("timeseries '" + path + "': cannot open for reading");
+  if (!in) throw std::runtime_error("timeseries '" + path + "': cannot open for reading: " + system_reason(errno));
   std::ostringstream contents;
   contents << in.rdbuf();
   return contents.str();
@@ -42,18 +46,13 @@ std::string read_whole_file(const std::string& path) {
 }  // namespace
 
 TimeseriesWriter::TimeseriesWriter(std::string path, std::vector<std::string> columns)
-    : TimeseriesWriter(std::move(path), std::move(columns), Mode::truncate) {}
+    : TimeseriesWriter(std::move(path), std::move(columns), AppendFile::Mode::truncate) {}
 
-TimeseriesWriter::TimeseriesWriter(std::string path, std::vector<std::string> columns, Mode mode)
+TimeseriesWriter::TimeseriesWriter(std::string path, std::vector<std::string> columns, AppendFile::Mode mode)
     : path_(std::move(path)), columns_(std::move(columns)) {
   validate_columns(path_, columns_);
-  out_.open(path_, std::ios::binary | (mode == Mode::truncate ? std::ios::trunc : std::ios::app));
-  if (!out_) throw std::runtime_error("timeseries '" + path_ + "': cannot open for writing");
-  if (mode == Mode::truncate) {
-    out_ << header_line(columns_) << '\n';
-    out_.flush();
-    if (!out_) throw std::runtime_error("timeseries '" + path_ + "': cannot write the header");
-  }
+  out_.emplace(path_, mode);
+  if (mode == AppendFile::Mode::truncate) out_->append(header_line(columns_) + '\n');
 }
 
 TimeseriesWriter TimeseriesWriter::resume(std::string path, std::vector<std::string> columns, double time) {
@@ -86,17 +85,8 @@ TimeseriesWriter TimeseriesWriter::resume(std::string path, std::vector<std::str
   }
 
   // Replace the file whole so that a crash during the resume itself loses nothing.
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << kept;
-    out.close();
-    if (!out) throw std::runtime_error("timeseries '" + path + "': cannot write '" + temporary + "'");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw std::runtime_error("timeseries '" + path + "': cannot replace it: " + error.message());
-  return TimeseriesWriter(std::move(path), std::move(columns), Mode::append);
+  write_file_atomically(path, kept);
+  return TimeseriesWriter(std::move(path), std::move(columns), AppendFile::Mode::append);
 }
 
 void TimeseriesWriter::write_row(const std::vector<double>& values) {
@@ -109,9 +99,7 @@ void TimeseriesWriter::write_row(const std::vector<double>& values) {
   row.precision(17);
   for (std::size_t k = 0; k < values.size(); ++k) row << (k == 0 ? "" : ",") << values[k];
   row << '\n';
-  out_ << row.str();
-  out_.flush();
-  if (!out_) throw std::runtime_error("timeseries '" + path_ + "': cannot write a row");
+  out_->append(row.str());
 }
 
 }  // namespace fluidize

@@ -1,9 +1,11 @@
 #pragma once
 // A CSV time series (one header line, one row per output time) that survives restarts: rows
 // written after the checkpoint being resumed from are dropped, earlier ones kept byte for byte.
-#include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "io/file_write.hpp"
 
 namespace fluidize {
 
@@ -19,20 +21,19 @@ class TimeseriesWriter {
   // std::runtime_error if the header differs from `columns` or a complete row has no valid time.
   static TimeseriesWriter resume(std::string path, std::vector<std::string> columns, double time);
 
-  // One row, each value with 17 significant digits (exact round trip), flushed at once so a
-  // crash loses no finished row. Throws std::invalid_argument if the count differs from the columns.
+  // One row, each value with 17 significant digits (exact round trip), written out at once so a
+  // crash loses no finished row; a failed write throws std::runtime_error with the reason. Throws std::invalid_argument if the count differs from the columns.
   void write_row(const std::vector<double>& values);
 
   const std::string& path() const { return path_; }
   const std::vector<std::string>& columns() const { return columns_; }
 
  private:
-  enum class Mode { truncate, append };
-  TimeseriesWriter(std::string path, std::vector<std::string> columns, Mode mode);
+  TimeseriesWriter(std::string path, std::vector<std::string> columns, AppendFile::Mode mode);
 
   std::string path_;
   std::vector<std::string> columns_;
-  std::ofstream out_;
+  std::optional<AppendFile> out_;
 };
 
 }  // namespace fluidize

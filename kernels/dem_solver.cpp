@@ -595,6 +595,7 @@ DemDiagnostics DemSolver<ExecSpace>::diagnostics() {
   auto q = particles_.quaternion;
   auto L = particles_.angular_momentum;
   auto f = particles_.force;
+  auto torque = particles_.torque;
   auto shape = particles_.shape;
   auto table = shapes_.device;
   auto wall_touching = wall_touching_;
@@ -617,9 +618,10 @@ DemDiagnostics DemSolver<ExecSpace>::diagnostics() {
         const bool inside = p.x >= box.lo.x && p.x <= box.hi.x && p.z >= box.lo.z && p.z <= box.hi.z &&
                             (box.periodic_y || (p.y >= box.lo.y && p.y <= box.hi.y));
         t.outside = inside ? 0 : 1;
-        bool finite = true;
+        bool finite = kx::isfinite(q(i, 3));
         for (int k = 0; k < 3; ++k)
-          finite = finite && kx::isfinite(x(i, k)) && kx::isfinite(v(i, k)) && kx::isfinite(f(i, k));
+          finite = finite && kx::isfinite(x(i, k)) && kx::isfinite(v(i, k)) && kx::isfinite(f(i, k)) &&
+                   kx::isfinite(L(i, k)) && kx::isfinite(torque(i, k)) && kx::isfinite(q(i, k));
         if (!finite) t.first_non_finite = i;
         return t;
       });

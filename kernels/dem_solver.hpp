@@ -61,7 +61,7 @@ struct DemDiagnostics {
   int outside_domain = 0;           // centres outside the box (counted, never dropped)
   long long iteration_cap_hits = 0; // cumulative narrow-phase pairs that hit the Newton cap
   long long deep_overlaps = 0;      // cumulative pairs with a centre inside the other particle
-  int first_non_finite = -1;        // a particle with a non-finite position/velocity/force, or -1
+  int first_non_finite = -1;        // a particle with a non-finite x, v, f, q, L or torque, or -1
 };
 
 // Everything needed to continue a run bitwise: the particle state, the pair list's reference

@@ -25,6 +25,9 @@ fluidize_add_test(test_cfd_dem SOURCES test_cfd_dem.cpp LIBS fluidize_coupling)
 add_executable(compare_checkpoints tools/compare_checkpoints.cpp)
 target_link_libraries(compare_checkpoints PRIVATE fluidize_io)
 fluidize_project_target(compare_checkpoints)
+add_executable(damage_checkpoint tools/damage_checkpoint.cpp)
+target_link_libraries(damage_checkpoint PRIVATE fluidize_io)
+fluidize_project_target(damage_checkpoint)
 
 # The command line as a user meets it: exit codes and messages.
 add_test(NAME cli_info COMMAND fluidize info)
@@ -46,7 +49,13 @@ if(OPENMP IN_LIST Kokkos_DEVICES)
   add_test(NAME cli_info_openmp_2t COMMAND fluidize info)
   set_tests_properties(cli_info_openmp_2t PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2"
     PASS_REGULAR_EXPRESSION "Default execution space: OpenMP\nThreads: 2\n")
+  # Kokkos's own option, anywhere on the line, as the README says; it wins over the environment.
+  add_test(NAME cli_info_kokkos_threads_option COMMAND fluidize info --kokkos-threads=1)
+  set_tests_properties(cli_info_kokkos_threads_option PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2"
+    PASS_REGULAR_EXPRESSION "Default execution space: OpenMP\nThreads: 1\n")
 endif()
+add_test(NAME cli_help_exit_status_table COMMAND fluidize --help)
+set_tests_properties(cli_help_exit_status_table PROPERTIES PASS_REGULAR_EXPRESSION "Exit status:.*2 +bad command line.*130")
 
 # Whole runs through the command line: determinism across thread counts, restart identity.
 set(_tiny "${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-packing.yaml")
@@ -140,7 +149,21 @@ add_test(NAME cli_run_dt_above_bound COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_F
 add_test(NAME cli_run_sigterm_checkpoint_restart
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/signal_and_restart.sh" $<TARGET_FILE:fluidize> ${_tiny}
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_signal)
+# Nothing lost, nothing mixed: one run per output directory, a full disk, damaged checkpoints,
+# extreme inputs, and restarts after SIGKILL at random moments (tests/cli/*.sh, each says what).
+function(add_cli_script_test name script)
+  add_test(NAME ${name} COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}" $<TARGET_FILE:fluidize> ${ARGN}
+                                     ${CMAKE_CURRENT_BINARY_DIR}/${name})
+endfunction()
+add_cli_script_test(cli_run_one_run_per_directory one_run_per_directory.sh ${_tiny}
+                    ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-cohesive-packing.yaml)
+add_cli_script_test(cli_run_full_disk full_disk.sh ${_tiny})
+add_cli_script_test(cli_run_damaged_checkpoint_refused damaged_checkpoint_refused.sh $<TARGET_FILE:damage_checkpoint>
+                    ${_tiny})
+add_cli_script_test(cli_run_extreme_inputs_refused extreme_inputs_refused.sh ${_tiny})
+add_cli_script_test(cli_run_kill_and_restart_loop kill_and_restart_loop.sh $<TARGET_FILE:compare_checkpoints> ${_tiny})
+set_tests_properties(cli_run_kill_and_restart_loop PROPERTIES PROCESSORS 2)
 add_test(NAME cli_run_overlap_guard COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
-         "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/guard-overlap.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_guard;-q"
+         "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/guard-overlap.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_guard;-q;--overwrite"
          -DEXPECT_RC=1 "-DEXPECT_TEXT=run stopped at step [0-9]+ .*particle [0-9]+ overlaps .*failure_checkpoint.h5"
          -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")

@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "io/checkpoint.hpp"
+#include "io/file_write.hpp"
+#include "io/output_directory.hpp"
 #include "io/file_hash.hpp"
 #include "io/json_writer.hpp"
 #include "io/particle_snapshot.hpp"
@@ -641,6 +643,75 @@ TEST_F(IoTest, CheckpointRejectsUnstorableNamesWithoutLeavingFiles) {
   EXPECT_FALSE(fs::exists(file));
   EXPECT_FALSE(fs::exists(file + ".tmp"));
   EXPECT_EQ(open_hdf5_objects(), 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checked writes and the output directory.
+
+TEST_F(IoTest, WholeFileWritesReplaceAtomicallyAndNameTheSystemsReason) {
+  const std::string file = path("summary.json");
+  fluidize::write_file_atomically(file, "old\n");
+  fluidize::write_file_atomically(file, "new\n", /*sync=*/true);
+  EXPECT_EQ(read_file(file), "new\n");
+  EXPECT_FALSE(fs::exists(file + ".tmp"));
+
+  const std::string nowhere = path("no/such/dir/summary.json");
+  const std::string error = error_of([&] { fluidize::write_file_atomically(nowhere, "x"); });
+  EXPECT_NE(error.find(nowhere), std::string::npos) << error;
+  EXPECT_NE(error.find("No such file or directory"), std::string::npos) << error;
+
+  // A directory where the file should be: the rename fails, the temporary goes, the reason is named.
+  fs::create_directories(path("taken/inner"));
+  const std::string taken = error_of([&] { fluidize::write_file_atomically(path("taken"), "x"); });
+  EXPECT_NE(taken.find("cannot replace it"), std::string::npos) << taken;
+  EXPECT_FALSE(fs::exists(path("taken.tmp")));
+
+  const std::string append = error_of([&] { fluidize::AppendFile(path("taken"), fluidize::AppendFile::Mode::append); });
+  EXPECT_NE(append.find("Is a directory"), std::string::npos) << append;
+  std::printf("missing directory: %s\ndirectory in the way: %s\nappend: %s\n", error.c_str(), taken.c_str(),
+              append.c_str());
+}
+
+TEST_F(IoTest, OutputDirectoryHeldByOneRunAndOneCase) {
+  using fluidize::OutputClaim;
+  using fluidize::OutputDirectory;
+  using fluidize::OutputDirectoryError;
+  const std::string out = path("out");
+  const OutputClaim fresh{out, "case-a", "a.yaml", false, false};
+  std::string busy;
+  {
+    const OutputDirectory held(fresh);
+    // flock locks belong to an open file: a second claim in this process conflicts like another run's.
+    busy = error_of([&] { OutputDirectory second(fresh); });
+    EXPECT_NE(busy.find("in use by another run (pid " + std::to_string(::getpid())), std::string::npos) << busy;
+    EXPECT_NE(busy.find("a.yaml"), std::string::npos) << busy;
+    write_file(path("out/timeseries.csv"), "time\n0\n");
+    write_file(path("out/particles_000000.h5"), "x");
+  }
+  EXPECT_EQ(fluidize::run_results_in(out), (std::vector<std::string>{"particles_000000.h5", "timeseries.csv"}));
+  // Released: a fresh run is refused for the results, not the lock.
+  const std::string earlier = error_of([&] { OutputDirectory again(fresh); });
+  EXPECT_NE(earlier.find("holds an earlier run's results (particles_000000.h5, timeseries.csv)"), std::string::npos)
+      << earlier;
+  EXPECT_THROW(OutputDirectory{fresh}, OutputDirectoryError);
+  // The same case may restart into it and keeps its results; another case may not.
+  { const OutputDirectory resumed(OutputClaim{out, "case-a", "a.yaml", true, false}); }
+  EXPECT_EQ(fluidize::run_results_in(out).size(), 2u);
+  const std::string other = error_of([&] { OutputDirectory b(OutputClaim{out, "case-b", "b.yaml", true, false}); });
+  EXPECT_NE(other.find("holds the results of another case file"), std::string::npos) << other;
+  // --overwrite: the results and a killed run's temporaries go; other files stay.
+  write_file(path("out/checkpoint.h5.tmp"), "x");
+  write_file(path("out/notes.txt"), "mine");
+  { const OutputDirectory replaced(OutputClaim{out, "case-b", "b.yaml", false, true}); }
+  EXPECT_TRUE(fluidize::run_results_in(out).empty());
+  EXPECT_FALSE(fs::exists(path("out/checkpoint.h5.tmp")));
+  EXPECT_EQ(read_file(path("out/notes.txt")), "mine");
+  // A file where the directory should be.
+  write_file(path("plain"), "x");
+  const std::string not_directory = error_of([&] { OutputDirectory p(OutputClaim{path("plain"), "c", "c.yaml"}); });
+  EXPECT_NE(not_directory.find(path("plain")), std::string::npos) << not_directory;
+  std::printf("busy: %s\nearlier results: %s\nother case: %s\nnot a directory: %s\n", busy.c_str(),
+              earlier.c_str(), other.c_str(), not_directory.c_str());
 }
 
 // ---------------------------------------------------------------------------------------------

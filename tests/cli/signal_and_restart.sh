@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A run stopped by SIGTERM writes a checkpoint, says how to continue, exits 0, and the
+# A run stopped by SIGTERM writes a checkpoint, says how to continue, exits 143, and the
 # restart goes on from there.  Usage: signal_and_restart.sh FLUIDIZE CASE WORKDIR
 set -euo pipefail
 fluidize=$1 case=$2 work=$3
@@ -16,7 +16,7 @@ done
 kill -TERM "$pid"
 rc=0
 wait "$pid" || rc=$?
-[[ $rc -eq 0 ]] || { echo "expected exit 0 after SIGTERM, got $rc"; cat "$work/stderr"; exit 1; }
+[[ $rc -eq 143 ]] || { echo "expected exit 143 (128 + SIGTERM) after SIGTERM, got $rc"; cat "$work/stderr"; exit 1; }
 grep -q '"status": "interrupted_sigterm"' "$work/out/summary.json" || { echo "summary.json lacks the interrupted status"; exit 1; }
 [[ -f "$work/out/checkpoint.h5" ]] || { echo "no checkpoint after SIGTERM"; exit 1; }
 grep -q -- "--restart" "$work/stdout" || { echo "no restart hint printed"; cat "$work/stdout"; exit 1; }
