@@ -17,6 +17,9 @@ void register_commands(CLI::App& app, Commands& commands) {
   commands.run->add_option("case", r.case_path, "Case file (YAML)")->required();
   commands.run->add_option("-o,--output", r.output_dir, "Output directory")->required();
   commands.run->add_option("--restart", r.restart_path, "Continue from this checkpoint (same case file)");
+  commands.run->add_option("--from", r.from_path,
+                           "Start from another run's packing (its checkpoint): the same particles, material, cohesion, "
+                           "gravity and box; this case's gas and times, the clock at zero");
   commands.run->add_option("--max-steps", r.max_steps, "Stop with a checkpoint once this step is reached")
       ->check(CLI::NonNegativeNumber);
   commands.run->add_flag("-q,--quiet", r.quiet, "No progress lines");

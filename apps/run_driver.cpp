@@ -14,6 +14,7 @@
 #include "apps/dem_checkpoint.hpp"
 #include "apps/gas_state_io.hpp"
 #include "apps/gas_sweep.hpp"
+#include "apps/packing_start.hpp"
 #include "apps/progress_line.hpp"
 #include "apps/restart_validation.hpp"
 #include "apps/run_guards.hpp"
@@ -87,6 +88,7 @@ class CaseRun {
 
   const RunOptions& opt_;
   std::optional<Checkpoint> restart_;
+  std::optional<DemHostState> packing_;  // --from: the packing this run starts from
   std::optional<OutputDirectory> directory_;
   CaseConfig config_;
   PreparedCase pc_;
@@ -126,6 +128,20 @@ int CaseRun::set_up() {
       return cli::exit_usage;
     }
   }
+  if (!opt_.from_path.empty()) {
+    if (restart_) {
+      std::cerr << "fluidize: --from and --restart exclude each other: --restart continues this case's own run, "
+                   "--from starts this case from another run's packing\n";
+      return cli::exit_usage;
+    }
+    try {
+      packing_ = packing_state(read_checkpoint(opt_.from_path), opt_.from_path, config_);
+      validate_restart_state(*packing_, static_cast<int>(pc_.shapes.size()));
+    } catch (const std::exception& e) {
+      std::cerr << "fluidize: --from: " << e.what() << "\n";
+      return cli::exit_usage;
+    }
+  }
   try {
     directory_.emplace(
         OutputClaim{opt_.output_dir, case_hash_, opt_.case_path, !opt_.restart_path.empty(), opt_.overwrite});
@@ -145,7 +161,7 @@ int CaseRun::set_up() {
         GasSweep(config_.gas.sweep_velocities, config_.gas.sweep_hold_times, coupler_->gas().parameters().dt);
   const bool turbulent = coupler_ && config_.gas.turbulence == GasTurbulence::k_epsilon;
   outputs_.emplace(fs::path(opt_.output_dir), TimeseriesLayout(coupler_.has_value(), turbulent), case_hash_,
-                   pc_.shapes);
+                   config_.source_text, pc_.shapes);
   return 0;
 }
 
@@ -173,7 +189,13 @@ int CaseRun::start_or_resume() {
   } else {
     try {
       if (coupler_ && config_.gas.start == GasStart::immediately) start_gas_now();
-      solver_.initialize();
+      if (packing_) {
+        solver_.restart_from(*packing_);
+        std::cerr << "fluidize: starting from the packing " << opt_.from_path << " (" << packing_->id.size()
+                  << " particles)\n";
+      } else {
+        solver_.initialize();
+      }
     } catch (const std::exception& e) {
       std::cerr << "fluidize: " << opt_.case_path << ": " << e.what() << "\n";
       return cli::exit_usage;

@@ -9,6 +9,7 @@ struct RunOptions {
   std::string case_path;
   std::string output_dir;
   std::string restart_path;   // empty: a fresh run
+  std::string from_path;      // a packing (another run's checkpoint) to start from; empty: pour one
   long long max_steps = -1;   // stop (with a checkpoint) once this step is reached; < 0: no limit
   bool quiet = false;         // no progress lines
   bool overwrite = false;     // an earlier run's (or another case's) results in output_dir may be replaced

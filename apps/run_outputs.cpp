@@ -6,10 +6,11 @@
 namespace fluidize {
 
 RunOutputs::RunOutputs(std::filesystem::path directory, TimeseriesLayout layout, std::string case_hash,
-                       std::vector<Shape> shapes)
+                       std::string case_source, std::vector<Shape> shapes)
     : directory_(std::move(directory)),
       layout_(layout),
       case_hash_(std::move(case_hash)),
+      case_source_(std::move(case_source)),
       shapes_(std::move(shapes)) {}
 
 void RunOutputs::start() {
@@ -35,6 +36,7 @@ void RunOutputs::write_checkpoint(const std::string& path, const Solver& solver,
   Checkpoint ck = to_checkpoint(solver.export_state());
   if (gas) add_gas_state(ck, gas->export_state(), record);
   ck.text_attributes["case_sha256"] = case_hash_;
+  ck.text_attributes["case_source"] = case_source_;
   ck.text_attributes["fluidize_version"] = query_runtime_info().fluidize_version;
   fluidize::write_checkpoint(path, ck);
 }

@@ -19,7 +19,9 @@ class RunOutputs {
   using Solver = DemSolver<Kokkos::DefaultExecutionSpace>;
   using Coupler = CfdDemCoupler<Kokkos::DefaultExecutionSpace>;
 
-  RunOutputs(std::filesystem::path directory, TimeseriesLayout layout, std::string case_hash,
+  // case_source: the case file's text, kept in every checkpoint so that a run can start from
+  // this one's packing (--from) and check that it fits.
+  RunOutputs(std::filesystem::path directory, TimeseriesLayout layout, std::string case_hash, std::string case_source,
              std::vector<Shape> shapes);
 
   // A fresh run: new time series and snapshot series (an earlier run's files are replaced).
@@ -42,6 +44,7 @@ class RunOutputs {
   std::filesystem::path directory_;
   TimeseriesLayout layout_;
   std::string case_hash_;
+  std::string case_source_;
   std::vector<Shape> shapes_;
   std::optional<TimeseriesWriter> series_;
   std::optional<SnapshotWriter> snapshots_;

@@ -87,7 +87,8 @@ JsonObject run_summary(const RunSummaryInput& in, const RunEnd& end) {
       .set("host_simd_lanes", info.host_simd_lanes)
       .set("case_file", in.options.case_path)
       .set("case_sha256", in.case_hash)
-      .set("restarted_from", in.options.restart_path);
+      .set("restarted_from", in.options.restart_path)
+      .set("started_from_packing", in.options.from_path);
   summary.set("provenance", prov);
   return summary;
 }

@@ -1,15 +1,21 @@
-// compare_checkpoints A B: exit 0 when every array and numeric attribute of two checkpoints is
-// bitwise identical, 1 (naming the first difference) otherwise.
+// compare_checkpoints [--ignore NAME,...] A B: exit 0 when every array and numeric attribute of two
+// checkpoints (but the named ones) is bitwise identical, 1 (naming the first difference) otherwise.
 #include <cstring>
 #include <iostream>
+#include <set>
+#include <sstream>
+#include <string>
 
 #include "io/checkpoint.hpp"
 
 namespace {
 
+std::set<std::string> ignored;
+
 template <class Map>
 bool same(const Map& a, const Map& b, const char* kind) {
   for (const auto& [key, value] : a) {
+    if (ignored.count(key)) continue;
     const auto it = b.find(key);
     if (it == b.end()) {
       std::cerr << kind << " '" << key << "' missing in the second checkpoint\n";
@@ -42,8 +48,14 @@ bool same(const Map& a, const Map& b, const char* kind) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 5 && std::string(argv[1]) == "--ignore") {
+    std::istringstream names(argv[2]);
+    for (std::string name; std::getline(names, name, ',');) ignored.insert(name);
+    argv += 2;
+    argc -= 2;
+  }
   if (argc != 3) {
-    std::cerr << "usage: compare_checkpoints A.h5 B.h5\n";
+    std::cerr << "usage: compare_checkpoints [--ignore NAME,...] A.h5 B.h5\n";
     return 2;
   }
   try {
