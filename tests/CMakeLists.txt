@@ -21,6 +21,7 @@ fluidize_add_test(test_k_epsilon SOURCES test_k_epsilon.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_gas_sweep SOURCES test_gas_sweep.cpp LIBS fluidize_core)
 fluidize_add_test(test_gas_coupling SOURCES test_gas_coupling.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_cfd_dem SOURCES test_cfd_dem.cpp LIBS fluidize_coupling)
+fluidize_add_test(test_fluidization_analysis SOURCES test_fluidization_analysis.cpp LIBS fluidize_dem fluidize_fluid)
 
 add_executable(compare_checkpoints tools/compare_checkpoints.cpp)
 target_link_libraries(compare_checkpoints PRIVATE fluidize_io)
