@@ -44,6 +44,17 @@ void register_commands(CLI::App& app, Commands& commands) {
   commands.bench->add_option("--dem-steps-per-gas-step", b.dem_steps_per_gas_step, "DEM steps per gas step")
       ->check(CLI::Range(1, 10000));
 
+  commands.experiment = app.add_subcommand(
+      "experiment", "Pour a packing once, run every gas velocity from it, extract U_mf and U_mb (docs/experiments.md)");
+  ExperimentOptions& x = commands.experiment_options;
+  commands.experiment->add_option("file", x.file, "Experiment file (YAML)")->required();
+  commands.experiment->add_option("-o,--output", x.output_dir, "Experiment directory")->required();
+  commands.experiment->add_option("--jobs", x.jobs, "Points run at once")->check(CLI::Range(1, 1024));
+  commands.experiment->add_option("--point", x.point, "Run only this point (0-based; a Slurm array task)")
+      ->check(CLI::NonNegativeNumber);
+  commands.experiment->add_flag("--packing-only", x.packing_only, "Pour the packing and stop");
+  commands.experiment->add_flag("--collect", x.collect, "Only rebuild results.csv and results.json");
+
   commands.vdw = app.add_subcommand("vdw", "The seed's cohesion figures (Fig. 1c, Fig. 7) as CSV and plots");
   VdwOptions& w = commands.vdw_options;
   commands.vdw->add_option("-o,--output", w.output_dir, "Output directory")->required();
@@ -70,6 +81,7 @@ int run_selected(CLI::App& app, Commands& commands, int& kokkos_argc, char** kok
     if (commands.run->parsed()) return run_case(commands.run_options);
     if (commands.bench->parsed()) return run_bench(commands.bench_options);
     if (commands.vdw->parsed()) return run_vdw(commands.vdw_options);
+    if (commands.experiment->parsed()) return run_experiment(commands.experiment_options);
   } catch (const std::exception& e) {
     std::cerr << "fluidize: error: " << e.what() << "\n";
     return exit_failure;

@@ -28,6 +28,15 @@ struct VdwOptions {
   bool no_plot = false;
 };
 
+struct ExperimentOptions {
+  std::string file;
+  std::string output_dir;
+  int jobs = 1;               // points run at once
+  int point = -1;             // run only this point (a Slurm array task); -1: all
+  bool packing_only = false;  // pour the packing and stop
+  bool collect = false;       // only rebuild the results from the finished points
+};
+
 struct Commands {
   CLI::App* info = nullptr;
   CLI::App* run = nullptr;
@@ -36,6 +45,8 @@ struct Commands {
   BenchOptions bench_options;
   CLI::App* vdw = nullptr;
   VdwOptions vdw_options;
+  CLI::App* experiment = nullptr;
+  ExperimentOptions experiment_options;
 };
 
 void register_commands(CLI::App& app, Commands& commands);
@@ -49,5 +60,6 @@ int run_selected(CLI::App& app, Commands& commands, int& kokkos_argc, char** kok
 int run_info();
 int run_bench(const BenchOptions& options);
 int run_vdw(const VdwOptions& options);
+int run_experiment(const ExperimentOptions& options);
 
 }  // namespace fluidize::cli

@@ -77,6 +77,16 @@ void set_momentum_balance(JsonObject& o, const LevelAverage& a, double weight) {
 
 }  // namespace
 
+BedWeight bed_weight(const CaseConfig& c) {
+  BedWeight w;
+  for (std::size_t k = 0; k < c.particles.size(); ++k) {
+    const Shape& s = c.derived.shapes[k];
+    w.buoyant += c.particles[k].count * (s.mass - c.gas.density * s.volume) * norm(c.gravity);
+    w.weight += c.particles[k].count * s.mass * norm(c.gravity);
+  }
+  return w;
+}
+
 template <class ExecSpace>
 JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDemCoupler<ExecSpace>& coupler,
                        const GasPhaseRecord& r, const GasSweep& sweep) {
@@ -88,11 +98,8 @@ JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDem
       .set("gas_dt_s", coupler.gas().parameters().dt).set("dem_steps_per_gas_step", c.gas.dem_steps_per_gas_step)
       .set("probe_height_m", coupler.settings().probe_height).set("started", r.active)
       .set("start_time_s", r.start_time).set("gas_steps", coupler.gas().steps());
-  double buoyant_weight = 0, weight = 0;
-  for (std::size_t k = 0; k < pc.shapes.size(); ++k) {
-    buoyant_weight += pc.counts[k] * (pc.shapes[k].mass - c.gas.density * pc.shapes[k].volume) * norm(c.gravity);
-    weight += pc.counts[k] * pc.shapes[k].mass * norm(c.gravity);
-  }
+  const BedWeight bed = bed_weight(c);
+  const double buoyant_weight = bed.buoyant, weight = bed.weight;
   const double area = c.domain.width * c.domain.thickness;
   g.set("bed_buoyant_weight_per_area_Pa", buoyant_weight / area);
   if (r.active && !r.samples.empty()) {

@@ -18,6 +18,12 @@ template <class ExecSpace>
 JsonObject gas_summary(const CaseConfig& c, const PreparedCase& pc, const CfdDemCoupler<ExecSpace>& coupler,
                        const GasPhaseRecord& record, const GasSweep& sweep);
 
+// The bed's weight and its buoyant weight in the gas [N].
+struct BedWeight {
+  double weight = 0, buoyant = 0;
+};
+BedWeight bed_weight(const CaseConfig& c);
+
 // Ergun's pressure drop [Pa] across a fixed bed of height H [m] and porosity eps of particles of
 // diameter d [m] (the sphere-equivalent diameter times the sphericity) at superficial velocity U.
 double ergun_pressure_drop(double U, double eps, double H, double d, double density, double viscosity);

@@ -164,6 +164,8 @@ add_cli_script_test(cli_run_damaged_checkpoint_refused damaged_checkpoint_refuse
 add_cli_script_test(cli_run_extreme_inputs_refused extreme_inputs_refused.sh ${_tiny})
 add_cli_script_test(cli_run_kill_and_restart_loop kill_and_restart_loop.sh $<TARGET_FILE:compare_checkpoints> ${_tiny})
 add_cli_script_test(cli_run_from_packing run_from_packing.sh $<TARGET_FILE:compare_checkpoints> ${_tiny})
+add_cli_script_test(cli_experiment_resume experiment_resume.sh $<TARGET_FILE:compare_checkpoints>
+                    ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-experiment/experiment.yaml)
 set_tests_properties(cli_run_kill_and_restart_loop PROPERTIES PROCESSORS 2)
 add_test(NAME cli_run_overlap_guard COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
          "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/guard-overlap.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_guard;-q;--overwrite"

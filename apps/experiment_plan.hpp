@@ -1,0 +1,50 @@
+#pragma once
+// An experiment file: one packing, one gas case, the velocities to hold the gas at, and how the
+// points are judged. `fluidize experiment FILE -o DIR` pours the packing once and runs each
+// velocity from it (docs/experiments.md):
+//
+//   packing: packing.yaml      # the pour, a DEM-only case (paths relative to this file)
+//   gas_case: gas.yaml         # each point runs it --from the packing, at its velocity
+//   velocities: [0.002, 0.004, 0.006]   # superficial gas velocities [m/s], distinct
+//   steady_window: 0.05        # [s]: the pseudo-steady test and statistics (docs/experiments.md)
+//   bubbling_threshold: 0.02   # U_mb: std/mean of the pressure drop crossing it [-]
+//   weight_level: 1.0          # U_mf's plain definition: the drop reaching this share of the weight
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "io/case_config.hpp"
+
+namespace fluidize {
+
+// A bad experiment file: what() names the file, the key and the reason (exit status 2).
+class ExperimentFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ExperimentPlan {
+  std::string path;          // the experiment file
+  std::string packing_path;  // resolved against the file's directory
+  std::string gas_case_path;
+  std::vector<double> velocities;
+  double steady_window = 0;
+  double bubbling_threshold = 0.02;
+  double weight_level = 1.0;
+  CaseConfig packing;        // both cases, read and checked
+  CaseConfig gas_case;
+};
+
+// Reads and checks the file and both cases: the gas case must have a gas section and fit the
+// packing (apps/packing_start.hpp), the packing none. Throws ExperimentFileError, or
+// CaseFileError for a bad case.
+ExperimentPlan read_experiment(const std::string& path);
+
+// The gas case's text with gas.superficial_velocity set to `velocity` (and its name suffixed),
+// written for one point. The same inputs give the same text, so a resumed point keeps its case.
+std::string point_case_text(const ExperimentPlan& plan, double velocity);
+
+// The point's directory name inside DIR/points: u_0.00400 (velocity in m/s).
+std::string point_name(double velocity);
+
+}  // namespace fluidize

@@ -1,0 +1,178 @@
+#include "apps/experiment_results.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <locale>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "apps/gas_run_report.hpp"
+#include "fluid/fluidization_correlations.hpp"
+#include "fluid/sphericity.hpp"
+#include "io/file_write.hpp"
+#include "io/json_writer.hpp"
+
+namespace fluidize {
+
+namespace {
+
+// The columns of a CSV file by name.
+std::map<std::string, std::vector<double>> read_columns(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("'" + path + "': cannot read the point's time series");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::istringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    row.imbue(std::locale::classic());
+    std::vector<double> values;
+    for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::strtod(cell.c_str(), nullptr));
+    if (values.size() != names.size()) continue;  // a row cut short by a crash
+    for (std::size_t k = 0; k < names.size(); ++k) columns[names[k]].push_back(values[k]);
+  }
+  return columns;
+}
+
+const std::vector<double>& column(const std::map<std::string, std::vector<double>>& c, const std::string& name,
+                                  const std::string& path) {
+  const auto it = c.find(name);
+  if (it == c.end()) throw std::runtime_error("'" + path + "': no column '" + name + "'");
+  return it->second;
+}
+
+double window_mean(const std::vector<double>& t, const std::vector<double>& x, double begin) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= begin) sum += x[i], ++n;
+  return n ? sum / n : 0;
+}
+
+std::string number(double v) {
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+double buoyant_weight_per_area(const CaseConfig& c) {
+  return bed_weight(c).buoyant / (c.domain.width * c.domain.thickness);
+}
+
+PointResult point_result(const std::string& path, double velocity, const ExperimentPlan& plan) {
+  const auto columns = read_columns(path);
+  const auto& active = column(columns, "gas_active", path);
+  std::vector<double> t, dp, coordination, floor_z, wall_z, height, porosity;
+  const auto& time = column(columns, "time", path);
+  const auto& drop = column(columns, "pressure_drop_dynamic", path);
+  const auto& coord = column(columns, "mean_coordination", path);
+  const auto& floor = column(columns, "floor_force_z", path);
+  const auto& wall = column(columns, "wall_force_z", path);
+  const auto& bed = column(columns, "bed_height", path);
+  const auto& eps = column(columns, "bed_porosity", path);
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (active[i] == 0) continue;
+    t.push_back(time[i]), dp.push_back(drop[i]), coordination.push_back(coord[i]);
+    floor_z.push_back(floor[i]), wall_z.push_back(wall[i]), height.push_back(bed[i]), porosity.push_back(eps[i]);
+  }
+  const SteadyCriterion criterion{plan.steady_window, 5, 2, 0};
+  PointResult r;
+  r.velocity = velocity;
+  r.pressure = steady_window(t, dp, criterion);
+  r.coordination = steady_window(t, coordination, criterion);
+  // As summary.json reports them: over the weight, the gas force including the buoyancy.
+  const double weight = bed_weight(plan.gas_case).weight;
+  const double begin = r.pressure.begin;
+  r.floor_share = window_mean(t, floor_z, begin) / weight;
+  r.wall_share = (window_mean(t, wall_z, begin) - window_mean(t, floor_z, begin)) / weight;  // wall_force_z has the floor
+  r.bed_height = window_mean(t, height, begin);
+  r.bed_porosity = window_mean(t, porosity, begin);
+  return r;
+}
+
+std::string write_results(const std::string& directory, const ExperimentPlan& plan,
+                          const std::vector<PointResult>& points) {
+  namespace corr = correlations;
+  const double w = buoyant_weight_per_area(plan.gas_case);
+  std::ostringstream csv;
+  csv << "velocity_m_s,pressure_drop_Pa,pressure_drop_std_Pa,drop_over_weight,fluctuation,steady,window_begin_s,"
+         "window_end_s,coordination,coordination_steady,floor_share,side_wall_share,bed_height_m,bed_porosity\n";
+  std::vector<CurvePoint> curve;
+  for (const PointResult& p : points) {
+    const SteadyWindow& s = p.pressure;
+    csv << number(p.velocity) << ',' << number(s.mean) << ',' << number(s.standard_deviation) << ','
+        << number(s.mean / w) << ',' << number(s.mean != 0 ? s.standard_deviation / std::abs(s.mean) : 0) << ','
+        << (s.steady ? 1 : 0) << ',' << number(s.begin) << ',' << number(s.end) << ',' << number(p.coordination.mean)
+        << ',' << (p.coordination.steady ? 1 : 0) << ',' << number(p.floor_share) << ',' << number(p.wall_share)
+        << ',' << number(p.bed_height) << ',' << number(p.bed_porosity) << '\n';
+    curve.push_back({p.velocity, s.mean, s.standard_deviation});
+  }
+  write_file_atomically((std::filesystem::path(directory) / "results.csv").string(), csv.str());
+
+  const MinimumFluidization mf = minimum_fluidization(curve, w, plan.weight_level);
+  const MinimumBubbling mb = minimum_bubbling(curve, plan.bubbling_threshold);
+  // The correlations for the first particle kind, at the porosity of the last fixed-bed point.
+  const ParticleKindConfig& kind = plan.gas_case.particles.front();
+  const Shape& shape = plan.gas_case.derived.shapes.front();
+  const corr::Powder powder{kind.diameter, kind.density};
+  const corr::Fluid fluid{plan.gas_case.gas.density, plan.gas_case.gas.viscosity};
+  const double g = norm(plan.gas_case.gravity);
+  double eps_mf = points.empty() ? 0 : points.front().bed_porosity;
+  for (const PointResult& p : points)
+    if (mf.found && p.velocity <= mf.bracket_low) eps_mf = p.bed_porosity;
+  const double alpha = kind.aspect_ratio;
+  const double sphericity = spheroid_sphericity(shape.semi_axes.x, shape.semi_axes.z);
+
+  JsonObject umf;
+  umf.set("found", mf.found).set("note", mf.note).set("velocity_m_s", mf.velocity);
+  umf.set("bracket_m_s", std::vector<double>{mf.bracket_low, mf.bracket_high}).set("plateau_over_weight", mf.plateau);
+  umf.set("fixed_bed_linear_s_m", mf.fixed_bed_linear).set("fixed_bed_quadratic_s2_m2", mf.fixed_bed_quadratic);
+  umf.set("weight_level", plan.weight_level).set("reaches_weight", mf.reaches_weight);
+  umf.set("weight_velocity_m_s", mf.weight_velocity);
+  JsonObject umb;
+  umb.set("found", mb.found).set("note", mb.note).set("velocity_m_s", mb.velocity);
+  umb.set("bracket_m_s", std::vector<double>{mb.bracket_low, mb.bracket_high});
+  umb.set("threshold", plan.bubbling_threshold);
+  JsonObject c;
+  c.set("porosity_used", eps_mf).set("sphericity", sphericity);
+  c.set("wen_yu_umf_m_s", corr::wen_yu_umf(powder, fluid, g));
+  c.set("ergun_umf_m_s", corr::ergun_umf(powder, fluid, g, eps_mf, sphericity));
+  c.set("baeyens_geldart_umf_m_s", corr::baeyens_geldart_umf(powder, fluid, g));
+  c.set("paper_eq11_umf_m_s", corr::power_law_umf(powder, fluid, g, eps_mf, alpha));
+  c.set("abrahamsen_geldart_umb_m_s", corr::abrahamsen_geldart_umb(powder, fluid));
+  c.set("geldart_group", corr::geldart_group(powder, fluid, g));
+  JsonObject out;
+  out.set("experiment", plan.path).set("points", static_cast<int>(points.size()));
+  out.set("bed_buoyant_weight_per_area_Pa", w).set("aspect_ratio", alpha).set("diameter_m", kind.diameter);
+  out.set("umf", umf).set("umb", umb);
+  out.set("fluidization_index", mf.found && mb.found ? mb.velocity / mf.velocity : 0.0);
+  out.set("correlations", c);
+  write_file_atomically((std::filesystem::path(directory) / "results.json").string(), out.dump() + "\n");
+
+  std::ostringstream text;
+  text << "points: " << points.size() << ", bed weight per area " << number(w) << " Pa\n";
+  text << "U_mf: " << (mf.found ? number(mf.velocity) + " m/s (between " + number(mf.bracket_low) + " and " +
+                                      number(mf.bracket_high) + ", plateau " + number(mf.plateau) + " of the weight)"
+                                : "not found (" + mf.note + ")")
+       << "\n";
+  text << "U_mb: " << (mb.found ? number(mb.velocity) + " m/s" : "not found (" + mb.note + ")") << "\n";
+  text << "correlations at eps " << number(eps_mf) << ": Wen-Yu " << number(corr::wen_yu_umf(powder, fluid, g))
+       << ", Ergun " << number(corr::ergun_umf(powder, fluid, g, eps_mf, sphericity)) << ", Baeyens-Geldart "
+       << number(corr::baeyens_geldart_umf(powder, fluid, g)) << ", eq. 11 "
+       << number(corr::power_law_umf(powder, fluid, g, eps_mf, alpha)) << " m/s; Abrahamsen-Geldart U_mb "
+       << number(corr::abrahamsen_geldart_umb(powder, fluid)) << " m/s (group "
+       << corr::geldart_group(powder, fluid, g) << ")\n";
+  return text.str();
+}
+
+}  // namespace fluidize

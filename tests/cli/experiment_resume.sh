@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# `fluidize experiment`: pours once, runs every point from the packing (two at a time), writes the
+# table; run again, it reruns nothing (the finished points' files unchanged); a point interrupted
+# after its first checkpoint continues from it and ends bitwise equal to the uninterrupted point.
+# A bad experiment file is refused naming the key.
+# Usage: experiment_resume.sh FLUIDIZE COMPARE EXPERIMENT WORKDIR
+set -euo pipefail
+fluidize=$1 compare=$2 experiment=$3 work=$4
+rm -rf "$work" && mkdir -p "$work"
+fail() { echo "$1"; cat "$work/err" 2>/dev/null; exit 1; }
+export OMP_NUM_THREADS=1
+
+"$fluidize" experiment "$experiment" -o "$work/a" --jobs 2 >"$work/out" 2>"$work/err" || fail "the experiment failed"
+[[ $(wc -l <"$work/a/results.csv") -eq 4 ]] || fail "results.csv lacks a row per point"
+grep -q '"umf"' "$work/a/results.json" || fail "results.json lacks U_mf"
+grep -q 'Abrahamsen-Geldart' "$work/out" || fail "no correlations printed"
+grep -q -- '--array=0-2' "$work/a/slurm.sh" || fail "slurm.sh lacks the job array"
+for p in "$work"/a/points/*/; do grep -q '"started_from_packing"' "$p/summary.json" || fail "$p did not start from the packing"; done
+
+before=$(stat -c %Y.%s "$work"/a/points/*/checkpoint.h5 "$work"/a/packing/checkpoint.h5)
+sleep 1
+"$fluidize" experiment "$experiment" -o "$work/a" --jobs 2 >"$work/out2" 2>"$work/err" || fail "the rerun failed"
+grep -q "3 done already; running 0 run" "$work/err" || fail "the rerun did not skip the finished points"
+[[ "$before" == "$(stat -c %Y.%s "$work"/a/points/*/checkpoint.h5 "$work"/a/packing/checkpoint.h5)" ]] ||
+  fail "the rerun touched finished points"
+
+# An interrupted point: the packing and one point's case as the experiment left them, the point
+# run to its first checkpoint only (as a run killed after it would be), then the experiment again.
+mkdir -p "$work/b/points"
+cp -r "$work/a/packing" "$work/b/packing"
+point=$(basename "$(ls -d "$work"/a/points/*/ | head -1)")
+mkdir -p "$work/b/points/$point"
+cp "$work/a/points/$point/case.yaml" "$work/b/points/$point/"
+"$fluidize" run "$work/b/points/$point/case.yaml" -o "$work/b/points/$point" -q --from "$work/b/packing/checkpoint.h5" \
+  --max-steps 600 >/dev/null 2>"$work/err" || fail "the partial point failed"
+"$fluidize" experiment "$experiment" -o "$work/b" --point 0 >"$work/out3" 2>"$work/err" || fail "the resumed experiment failed"
+grep -q "restarted from" "$work/b/points/$point/run.log" || fail "the interrupted point did not continue from its checkpoint"
+"$compare" "$work/a/points/$point/checkpoint.h5" "$work/b/points/$point/checkpoint.h5" ||
+  fail "the continued point differs from the uninterrupted one"
+cmp -s "$work/a/points/$point/timeseries.csv" "$work/b/points/$point/timeseries.csv" || fail "its time series differs"
+
+bad="$work/bad.yaml"
+sed "s|^packing: .*|packing: $(dirname "$experiment")/packing.yaml|; s|^gas_case: .*|gas_case: $(dirname "$experiment")/gas.yaml|; s|^steady_window: .*|steady_window: -1|" \
+  "$experiment" >"$bad"
+rc=0
+"$fluidize" experiment "$bad" -o "$work/c" >/dev/null 2>"$work/err" || rc=$?
+[[ $rc -eq 2 ]] || fail "a bad experiment file: expected exit 2, got $rc"
+grep -q "steady_window: must be positive" "$work/err" || fail "the message does not name steady_window"
+echo "experiment ok"
