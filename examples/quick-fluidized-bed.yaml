@@ -1,9 +1,13 @@
 # A quick CFD-DEM run of the seed's protocol (docs/model.md sections 7-8): 1500 spheres of
 # d_p = 1 mm poured into a 30 x 6 x 60 d_p bed (periodic in y) and settled, then gas at
 # U = 0.8 m/s, above the minimum fluidization velocity (about 0.5 m/s with the
-# Hoelzer-Sommerfeld law here). The pressure drop across the bed then carries its buoyant
-# weight (summary.json gas.pressure_drop_over_bed_weight). About 4 minutes on 2 cores. Keys:
-# docs/case-file.md.
+# Hoelzer-Sommerfeld law here). In so shallow a bed (about 10 d_p) the time-averaged pressure
+# drop carries only part of the buoyant weight (a full run read 0.905, with 0.089 on the floor):
+# the floor and the side walls carry the rest, and the momentum balance closes (summary.json
+# gas.pressure_drop_over_bed_weight, floor_force_over_weight, side_wall_force_over_weight,
+# momentum_balance_residual_over_weight).
+# examples/coarse-bed-pressure-curve.yaml is the deeper bed in which the drop carries the
+# weight. About 4 minutes on 2 cores. Keys: docs/case-file.md.
 name: quick-fluidized-bed
 seed: 3
 
