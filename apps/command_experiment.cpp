@@ -23,6 +23,7 @@
 #include "apps/commands.hpp"
 #include "apps/experiment_plan.hpp"
 #include "apps/experiment_results.hpp"
+#include "apps/python_plot.hpp"
 #include "io/case_file.hpp"
 #include "io/file_write.hpp"
 
@@ -253,6 +254,7 @@ int run_experiment(const ExperimentOptions& o) {
     }
     std::cout << "results in " << (dir / "results.csv").string() << " and " << (dir / "results.json").string()
               << "\n";
+    if (!o.no_plot && !finished.empty() && !draw_plots("plot-experiment.py", dir.string())) return exit_failure;
   }
   return exit_ok;
 }

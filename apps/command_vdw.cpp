@@ -9,31 +9,10 @@
 
 #include "apps/cli_errors.hpp"
 #include "apps/commands.hpp"
+#include "apps/python_plot.hpp"
 #include "apps/vdw_figures.hpp"
 
-#ifndef FLUIDIZE_SCRIPTS_DIR
-#define FLUIDIZE_SCRIPTS_DIR "scripts"
-#endif
-
 namespace fluidize::cli {
-
-namespace {
-
-constexpr const char* kPython = "/usr/bin/python3";
-
-// A path as one single-quoted shell word.
-std::string shell_quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-bool python_can_plot() {
-  const std::string probe = std::string(kPython) + " -c 'import numpy, matplotlib' >/dev/null 2>&1";
-  return std::filesystem::exists(kPython) && std::system(probe.c_str()) == 0;
-}
-
-}  // namespace
 
 int run_vdw(const VdwOptions& o) {
   namespace fs = std::filesystem;
@@ -55,18 +34,8 @@ int run_vdw(const VdwOptions& o) {
             << " m, A_H = " << s.hamaker << " J)\n"
             << "wrote " << force_weight << " (force at h_min = " << s.h_min << " m over m g vs d_p)" << std::endl;
 
-  const std::string script = std::string(FLUIDIZE_SCRIPTS_DIR) + "/plot-vdw.py";
-  const std::string command = std::string(kPython) + " " + shell_quoted(script) + " " + shell_quoted(o.output_dir);
   if (o.no_plot) return exit_ok;
-  if (!fs::exists(script) || !python_can_plot()) {
-    std::cout << "plots not made (needs " << kPython << " with numpy and matplotlib, and " << script
-              << "); make them with:\n  " << command << "\n";
-    return exit_ok;
-  }
-  if (std::system(command.c_str()) != 0) {
-    std::cerr << "fluidize vdw: plotting failed: " << command << "\n";
-    return exit_failure;
-  }
+  if (!draw_plots("plot-vdw.py", o.output_dir)) return exit_failure;
   return exit_ok;
 }
 

@@ -54,6 +54,7 @@ void register_commands(CLI::App& app, Commands& commands) {
       ->check(CLI::NonNegativeNumber);
   commands.experiment->add_flag("--packing-only", x.packing_only, "Pour the packing and stop");
   commands.experiment->add_flag("--collect", x.collect, "Only rebuild results.csv and results.json");
+  commands.experiment->add_flag("--no-plot", x.no_plot, "Write the tables only");
 
   commands.vdw = app.add_subcommand("vdw", "The seed's cohesion figures (Fig. 1c, Fig. 7) as CSV and plots");
   VdwOptions& w = commands.vdw_options;

@@ -35,6 +35,7 @@ struct ExperimentOptions {
   int point = -1;             // run only this point (a Slurm array task); -1: all
   bool packing_only = false;  // pour the packing and stop
   bool collect = false;       // only rebuild the results from the finished points
+  bool no_plot = false;       // no PNG figures
 };
 
 struct Commands {

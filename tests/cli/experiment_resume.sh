@@ -16,10 +16,13 @@ grep -q '"umf"' "$work/a/results.json" || fail "results.json lacks U_mf"
 grep -q 'Abrahamsen-Geldart' "$work/out" || fail "no correlations printed"
 grep -q -- '--array=0-2' "$work/a/slurm.sh" || fail "slurm.sh lacks the job array"
 for p in "$work"/a/points/*/; do grep -q '"started_from_packing"' "$p/summary.json" || fail "$p did not start from the packing"; done
+if /usr/bin/python3 -c 'import numpy, matplotlib' 2>/dev/null; then
+  [[ -s "$work/a/pressure_drop_vs_velocity.png" && -s "$work/a/pressure_drop_vs_time.png" ]] || fail "no figures drawn"
+fi
 
 before=$(stat -c %Y.%s "$work"/a/points/*/checkpoint.h5 "$work"/a/packing/checkpoint.h5)
 sleep 1
-"$fluidize" experiment "$experiment" -o "$work/a" --jobs 2 >"$work/out2" 2>"$work/err" || fail "the rerun failed"
+"$fluidize" experiment "$experiment" -o "$work/a" --jobs 2 --no-plot >"$work/out2" 2>"$work/err" || fail "the rerun failed"
 grep -q "3 done already; running 0 run" "$work/err" || fail "the rerun did not skip the finished points"
 [[ "$before" == "$(stat -c %Y.%s "$work"/a/points/*/checkpoint.h5 "$work"/a/packing/checkpoint.h5)" ]] ||
   fail "the rerun touched finished points"
@@ -33,7 +36,7 @@ mkdir -p "$work/b/points/$point"
 cp "$work/a/points/$point/case.yaml" "$work/b/points/$point/"
 "$fluidize" run "$work/b/points/$point/case.yaml" -o "$work/b/points/$point" -q --from "$work/b/packing/checkpoint.h5" \
   --max-steps 600 >/dev/null 2>"$work/err" || fail "the partial point failed"
-"$fluidize" experiment "$experiment" -o "$work/b" --point 0 >"$work/out3" 2>"$work/err" || fail "the resumed experiment failed"
+"$fluidize" experiment "$experiment" -o "$work/b" --point 0 --no-plot >"$work/out3" 2>"$work/err" || fail "the resumed experiment failed"
 grep -q "restarted from" "$work/b/points/$point/run.log" || fail "the interrupted point did not continue from its checkpoint"
 "$compare" "$work/a/points/$point/checkpoint.h5" "$work/b/points/$point/checkpoint.h5" ||
   fail "the continued point differs from the uninterrupted one"

@@ -1,0 +1,12 @@
+#pragma once
+// The figures of `fluidize vdw` and `fluidize experiment` are drawn by scripts/plot-*.py with the
+// system's /usr/bin/python3 (numpy and matplotlib from Debian), when it has them.
+#include <string>
+
+namespace fluidize::cli {
+
+// Runs `/usr/bin/python3 scripts/SCRIPT DIR`, or, without python, numpy or matplotlib, prints the
+// command that would draw them. Returns false only when the script ran and failed.
+bool draw_plots(const std::string& script, const std::string& directory);
+
+}  // namespace fluidize::cli
