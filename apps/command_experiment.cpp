@@ -160,7 +160,7 @@ int run_experiment(const ExperimentOptions& o) {
   if (!is_done(packing_dir)) queue.push_back(run_job("packing", packing_dir, plan.packing_path, ""));
   const std::string packing = (packing_dir / "checkpoint.h5").string();
   std::size_t points_total = 0, points_skipped = 0;
-  for (std::size_t k = 0; k < plan.velocities.size(); ++k) {
+  for (std::size_t k = 0; k < plan.velocities.size() && !o.packing_only; ++k) {
     if (o.point >= 0 && static_cast<int>(k) != o.point) continue;
     ++points_total;
     const fs::path p = dir / "points" / point_name(plan.velocities[k]);
@@ -173,7 +173,6 @@ int run_experiment(const ExperimentOptions& o) {
     write_file_atomically(case_path, point_case_text(plan, plan.velocities[k]));
     queue.push_back(run_job(point_name(plan.velocities[k]), p, case_path, packing));
   }
-  if (o.packing_only) queue.resize(queue.empty() || queue.front().label != "packing" ? 0 : 1);
   std::cerr << "fluidize experiment: " << points_total << " point(s), " << points_skipped
             << " done already; running " << queue.size() << " run(s), " << jobs << " at a time, " << threads
             << " thread(s) each\n";

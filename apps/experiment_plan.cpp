@@ -9,6 +9,8 @@
 #include <set>
 
 #include "apps/packing_start.hpp"
+#include "fluid/fluidization_correlations.hpp"
+#include "fluid/sphericity.hpp"
 #include "io/case_file.hpp"
 
 namespace fluidize {
@@ -45,6 +47,24 @@ std::string case_path(const std::string& file, const YAML::Node& top, const std:
   return (p.is_absolute() ? p : fs::path(file).parent_path() / p).lexically_normal().string();
 }
 
+std::string correlation_words() { return "wen_yu, baeyens_geldart, ergun or paper_eq11"; }
+
+// U_mf of the gas case's first particle kind by the named correlation (ergun and paper_eq11 at
+// eps, 0 when eps is 0); -1 for an unknown name.
+double correlation_umf(const CaseConfig& c, const std::string& name, double eps) {
+  namespace corr = correlations;
+  const ParticleKindConfig& kind = c.particles.front();
+  const corr::Powder powder{kind.diameter, kind.density};
+  const corr::Fluid fluid{c.gas.density, c.gas.viscosity};
+  const double g = norm(c.gravity);
+  const Shape& s = c.derived.shapes.front();
+  if (name == "wen_yu") return corr::wen_yu_umf(powder, fluid, g);
+  if (name == "baeyens_geldart") return corr::baeyens_geldart_umf(powder, fluid, g);
+  if (name == "ergun") return eps > 0 ? corr::ergun_umf(powder, fluid, g, eps, spheroid_sphericity(s.semi_axes.x, s.semi_axes.z)) : 0;
+  if (name == "paper_eq11") return eps > 0 ? corr::power_law_umf(powder, fluid, g, eps, kind.aspect_ratio) : 0;
+  return -1;
+}
+
 }  // namespace
 
 ExperimentPlan read_experiment(const std::string& path) {
@@ -57,31 +77,50 @@ ExperimentPlan read_experiment(const std::string& path) {
     throw ExperimentFileError(path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!top.IsMap()) throw ExperimentFileError(path + ": an experiment file is a map of keys");
-  const std::set<std::string> known{"packing", "gas_case", "velocities", "steady_window", "bubbling_threshold",
+  const std::set<std::string> known{"packing",       "gas_case",           "velocities",   "velocities_over_umf",
+                                    "umf_correlation", "umf_porosity",     "steady_window", "bubbling_threshold",
                                     "weight_level"};
   for (const auto& item : top) {
     const std::string key = item.first.as<std::string>();
-    if (!known.count(key)) fail(path, key, "unknown key (known: packing, gas_case, velocities, steady_window, "
-                                           "bubbling_threshold, weight_level)");
+    if (!known.count(key))
+      fail(path, key, "unknown key (known: packing, gas_case, velocities or velocities_over_umf with umf_correlation "
+                      "and umf_porosity, steady_window, bubbling_threshold, weight_level)");
   }
   ExperimentPlan plan;
   plan.path = path;
   plan.packing_path = case_path(path, top, "packing");
   plan.gas_case_path = case_path(path, top, "gas_case");
-  const YAML::Node v = top["velocities"];
-  if (!v || !v.IsSequence() || v.size() == 0) fail(path, "velocities", "required: a list of velocities [m/s]");
+  plan.packing = load_case_file(plan.packing_path);
+  plan.gas_case = load_case_file(plan.gas_case_path);
+  const bool absolute = static_cast<bool>(top["velocities"]), relative = static_cast<bool>(top["velocities_over_umf"]);
+  if (absolute == relative)
+    fail(path, "velocities", "give either velocities [m/s] or velocities_over_umf (multiples of umf_correlation's)");
+  const std::string list = absolute ? "velocities" : "velocities_over_umf";
+  double scale = 1;
+  if (relative) {
+    const YAML::Node c = top["umf_correlation"];
+    if (!c || !c.IsScalar()) fail(path, "umf_correlation", "required with velocities_over_umf: " + correlation_words());
+    plan.umf_correlation = c.as<std::string>();
+    const double eps = top["umf_porosity"] ? positive_number(path, top, "umf_porosity", 0, true) : 0;
+    if (top["umf_porosity"] && !(eps < 1)) fail(path, "umf_porosity", "must be below 1");
+    scale = correlation_umf(plan.gas_case, plan.umf_correlation, eps);
+    if (scale < 0) fail(path, "umf_correlation", "'" + plan.umf_correlation + "' is not one of " + correlation_words());
+    if (scale == 0) fail(path, "umf_porosity", "required with umf_correlation " + plan.umf_correlation);
+    plan.umf_scale = scale;
+  }
+  const YAML::Node v = top[list];
+  if (!v.IsSequence() || v.size() == 0) fail(path, list, "a list of numbers");
   for (std::size_t k = 0; k < v.size(); ++k) {
     double u = 0;
     try {
-      u = v[k].as<double>();
+      u = v[k].as<double>() * scale;
     } catch (const YAML::Exception&) {
-      fail(path, "velocities[" + std::to_string(k) + "]", "must be a number");
+      fail(path, list + "[" + std::to_string(k) + "]", "must be a number");
     }
-    if (!(u > 0) || !std::isfinite(u)) fail(path, "velocities[" + std::to_string(k) + "]", "must be positive");
-    if (std::find(plan.velocities.begin(), plan.velocities.end(), u) != plan.velocities.end() ||
-        std::find_if(plan.velocities.begin(), plan.velocities.end(),
+    if (!(u > 0) || !std::isfinite(u)) fail(path, list + "[" + std::to_string(k) + "]", "must be positive");
+    if (std::find_if(plan.velocities.begin(), plan.velocities.end(),
                      [&](double w) { return point_name(w) == point_name(u); }) != plan.velocities.end())
-      fail(path, "velocities[" + std::to_string(k) + "]", "repeats an earlier velocity (to 10 um/s)");
+      fail(path, list + "[" + std::to_string(k) + "]", "repeats an earlier velocity (to 10 um/s)");
     plan.velocities.push_back(u);
   }
   std::sort(plan.velocities.begin(), plan.velocities.end());
@@ -89,8 +128,6 @@ ExperimentPlan read_experiment(const std::string& path) {
   plan.bubbling_threshold = positive_number(path, top, "bubbling_threshold", plan.bubbling_threshold, false);
   plan.weight_level = positive_number(path, top, "weight_level", plan.weight_level, false);
 
-  plan.packing = load_case_file(plan.packing_path);
-  plan.gas_case = load_case_file(plan.gas_case_path);
   if (plan.packing.gas.enabled) fail(path, "packing", plan.packing_path + " has a gas section; the pour is DEM only");
   if (!plan.gas_case.gas.enabled) fail(path, "gas_case", plan.gas_case_path + " has no gas section");
   if (!plan.gas_case.gas.sweep_velocities.empty())

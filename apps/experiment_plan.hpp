@@ -5,7 +5,10 @@
 //
 //   packing: packing.yaml      # the pour, a DEM-only case (paths relative to this file)
 //   gas_case: gas.yaml         # each point runs it --from the packing, at its velocity
-//   velocities: [0.002, 0.004, 0.006]   # superficial gas velocities [m/s], distinct
+//   velocities: [0.002, 0.004, 0.006]   # superficial gas velocities [m/s], distinct; or
+//   velocities_over_umf: [0.5, 1, 2]    # multiples of a correlation's U_mf, with
+//   umf_correlation: wen_yu             #   wen_yu, baeyens_geldart, ergun or paper_eq11
+//   umf_porosity: 0.42                  #   the porosity ergun and paper_eq11 need
 //   steady_window: 0.05        # [s]: the pseudo-steady test and statistics (docs/experiments.md)
 //   bubbling_threshold: 0.02   # U_mb: std/mean of the pressure drop crossing it [-]
 //   weight_level: 1.0          # U_mf's plain definition: the drop reaching this share of the weight
@@ -27,7 +30,9 @@ struct ExperimentPlan {
   std::string path;          // the experiment file
   std::string packing_path;  // resolved against the file's directory
   std::string gas_case_path;
-  std::vector<double> velocities;
+  std::vector<double> velocities;  // [m/s], ascending
+  std::string umf_correlation;     // with velocities_over_umf: the correlation they multiply
+  double umf_scale = 1;            //   and its U_mf [m/s]
   double steady_window = 0;
   double bubbling_threshold = 0.02;
   double weight_level = 1.0;

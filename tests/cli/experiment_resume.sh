@@ -49,4 +49,17 @@ rc=0
 "$fluidize" experiment "$bad" -o "$work/c" >/dev/null 2>"$work/err" || rc=$?
 [[ $rc -eq 2 ]] || fail "a bad experiment file: expected exit 2, got $rc"
 grep -q "steady_window: must be positive" "$work/err" || fail "the message does not name steady_window"
+# Velocities as multiples of a correlation's U_mf: Wen-Yu gives 0.334009 m/s for these 1 mm spheres.
+relative="$work/relative.yaml"
+sed "s|^packing: .*|packing: $(dirname "$experiment")/packing.yaml|; s|^gas_case: .*|gas_case: $(dirname "$experiment")/gas.yaml|; s|^velocities: .*|velocities_over_umf: [0.5, 1.0]\numf_correlation: wen_yu|" \
+  "$experiment" >"$relative"
+"$fluidize" experiment "$relative" -o "$work/d" --packing-only >/dev/null 2>"$work/err" || fail "the relative experiment failed"
+grep -q -- "--array=0-1" "$work/d/slurm.sh" || fail "the relative experiment lacks its two points"
+"$fluidize" experiment "$relative" -o "$work/d" --point 1 --no-plot >/dev/null 2>"$work/err" || fail "its point 1 failed"
+[[ -f "$work/d/points/u_0.33401/.experiment-done" && ! -e "$work/d/points/u_0.16700" ]] ||
+  fail "--point 1 did not run the velocity 1.0 x 0.334009 m/s alone: $(ls "$work/d/points")"
+sed -i 's/umf_correlation: wen_yu/umf_correlation: wenyu/' "$relative"
+rc=0
+"$fluidize" experiment "$relative" -o "$work/d" >/dev/null 2>"$work/err" || rc=$?
+[[ $rc -eq 2 ]] && grep -q "umf_correlation: 'wenyu' is not one of" "$work/err" || fail "a bad correlation name: exit $rc"
 echo "experiment ok"
