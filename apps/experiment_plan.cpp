@@ -147,6 +147,8 @@ std::string point_name(double velocity) {
 std::string point_case_text(const ExperimentPlan& plan, double velocity) {
   YAML::Node c = YAML::Load(plan.gas_case.source_text);
   c["gas"]["superficial_velocity"] = velocity;
+  // Held until steady by the experiment's own window, unless the gas case says otherwise.
+  if (!c["gas"]["hold"]) c["gas"]["hold"]["steady_window"] = plan.steady_window;
   c["name"] = (plan.gas_case.name.empty() ? std::string("point") : plan.gas_case.name) + "-" + point_name(velocity);
   YAML::Emitter out;
   out.SetDoublePrecision(17);

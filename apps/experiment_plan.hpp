@@ -45,8 +45,9 @@ struct ExperimentPlan {
 // CaseFileError for a bad case.
 ExperimentPlan read_experiment(const std::string& path);
 
-// The gas case's text with gas.superficial_velocity set to `velocity` (and its name suffixed),
-// written for one point. The same inputs give the same text, so a resumed point keeps its case.
+// The gas case's text with gas.superficial_velocity set to `velocity`, gas.hold.steady_window to
+// the experiment's window unless the case has a gas.hold (each point then ends once steady, at
+// the latest at its end_time), and its name suffixed: written for one point. The same inputs give the same text, so a resumed point keeps its case.
 std::string point_case_text(const ExperimentPlan& plan, double velocity);
 
 // The point's directory name inside DIR/points: u_0.00400 (velocity in m/s).

@@ -31,9 +31,11 @@ void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseReco
                                            m.step.turbulence.max_viscosity_ratio,
                                            double(m.step.turbulence.limited_cells), m.superficial_velocity};
   std::vector<double>& samples = c.real_arrays["gas_samples"];  // GasSample::fields per gas step
+  c.int_attributes["gas_sample_fields"] = GasSample::fields;
   for (const GasSample& g : record.samples)
     samples.insert(samples.end(), {g.time, g.level, g.pressure_drop, g.bed_height, g.bed_porosity, g.gas_force_z,
-                                   g.floor_force_z, g.wall_force_z, g.momentum_z});
+                                   g.floor_force_z, g.wall_force_z, g.momentum_z, g.mean_coordination,
+                                   g.kinetic_energy});
 }
 
 
@@ -75,11 +77,15 @@ bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& r
   m.step.turbulence.limited_cells = static_cast<int>(v[13]);
   m.superficial_velocity = v[14];
   const std::vector<double>& samples = checkpoint_entry(c.real_arrays, "gas_samples");
-  if (samples.size() % GasSample::fields != 0) throw std::runtime_error("checkpoint: gas_samples has the wrong length");
+  const auto stored = c.int_attributes.find("gas_sample_fields");
+  const std::size_t fields = stored == c.int_attributes.end() ? 9 : static_cast<std::size_t>(stored->second);
+  if ((fields != 9 && fields != GasSample::fields) || samples.size() % fields != 0)
+    throw std::runtime_error("checkpoint: gas_samples has the wrong length");
   record.samples.clear();
-  for (std::size_t k = 0; k < samples.size(); k += GasSample::fields) {
+  for (std::size_t k = 0; k < samples.size(); k += fields) {
     const double* x = &samples[k];
-    record.samples.push_back({x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]});
+    record.samples.push_back({x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], fields > 9 ? x[9] : 0,
+                              fields > 9 ? x[10] : 0});
   }
   return true;
 }

@@ -11,7 +11,8 @@ namespace fluidize {
 
 // Where the gas phase stands in a run, besides the fields.
 // One gas step's measurements, kept for the averages of summary.json: the pressure drop and
-// the bed, and the bed's vertical momentum balance (gas force + wall force - weight = dP/dt).
+// the bed, and the bed's vertical momentum balance (gas force + wall force - weight = dP/dt);
+// and what the pseudo-steady hold tests (the drop, the coordination number, the kinetic energy).
 struct GasSample {
   double time = 0;
   double level = 0;                  // the sweep level (0 without a sweep)
@@ -20,7 +21,9 @@ struct GasSample {
   double gas_force_z = 0;            // on all particles [N]
   double floor_force_z = 0, wall_force_z = 0;  // the floor's and all walls' on the particles [N]
   double momentum_z = 0;             // of all particles [kg m/s]
-  static constexpr int fields = 9;
+  double mean_coordination = 0;      // 2 contacts / particles [-]
+  double kinetic_energy = 0;         // of all particles [J]
+  static constexpr int fields = 11;  // checkpoints before these last two held 9
 };
 
 struct GasPhaseRecord {

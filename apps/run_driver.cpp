@@ -21,6 +21,7 @@
 #include "apps/run_outputs.hpp"
 #include "apps/run_summary.hpp"
 #include "apps/settle_criterion.hpp"
+#include "apps/steady_hold.hpp"
 #include "coupling/coupled_step.hpp"
 #include "io/case_file.hpp"
 #include "io/file_hash.hpp"
@@ -67,6 +68,7 @@ class CaseRun {
         case_hash_(sha256_hex(config_.source_text)),
         solver_(pc_.params, pc_.shapes, upload_particles<Space::memory_space>(pc_.insertion)),
         settle_(config_, pc_),
+        hold_(config_.gas),
         cadence_(config_, pc_.params.dt) {}
 
   // Returns 0 when ready, else the exit status.
@@ -99,6 +101,7 @@ class CaseRun {
   GasSweep sweep_;
   GasPhaseRecord record_;
   SettleCriterion settle_;
+  SteadyHold hold_;
   Cadence cadence_;
   std::optional<RunOutputs> outputs_;
   DemDiagnostics diag_;
@@ -264,8 +267,10 @@ bool CaseRun::check(bool gas_step) {
   if (gas_step) {
     const CouplingMeasurement& m = coupler_->last();
     const double level = sweep_.active() ? sweep_.level_of_step(coupler_->gas().steps()) : 0;
+    const int n = solver_.particles().size();
     record_.samples.push_back({solver_.time(), level, m.pressure_drop_dynamic, m.bed_height, m.bed_porosity,
-                               m.gas_force_z, diag_.floor_force_z, diag_.wall_force_z, diag_.momentum_z});
+                               m.gas_force_z, diag_.floor_force_z, diag_.wall_force_z, diag_.momentum_z,
+                               n ? 2.0 * diag_.contacts / n : 0.0, diag_.kinetic_energy});
   }
   outputs_->write_row(row());
   const std::string failure = dem_guard_failure(diag_, solver_, pc_, config_);
@@ -329,6 +334,12 @@ int CaseRun::loop() {
       }
       if (gas_step && sweep_.finished(coupler_->gas().steps())) {
         status_ = "sweep_complete";
+        break;
+      }
+      if (gas_step && hold_.steady(record_, solver_.time())) {
+        std::cerr << "fluidize: steady over t = " << hold_.window_begin() << " .. " << solver_.time()
+                  << " s (pressure drop, coordination number and kinetic energy; gas.hold)\n";
+        status_ = "steady";
         break;
       }
       if (opt_.max_steps >= 0 && step >= opt_.max_steps) {

@@ -100,6 +100,11 @@ struct GasConfig {
   // run ends after the last (empty: one velocity, superficial_velocity, until end_time).
   std::vector<double> sweep_velocities;
   std::vector<double> sweep_hold_times;  // one per velocity (a single hold_time is repeated)
+  // The pseudo-steady hold (docs/experiments.md): with steady_window > 0 the run ends, status
+  // "steady", once the dynamic pressure drop, the mean coordination number and the kinetic energy
+  // are steady over two successive windows, and at least min_time of gas has run.
+  double hold_steady_window = 0;    // [s]; 0: hold to end_time
+  double hold_min_time = 0;         // [s]; at least 2 x hold_steady_window
   int cells_x = 0, cells_y = 1, cells_z = 0;  // grid over width, thickness, height
   int dem_steps_per_gas_step = 50;  // DEM sub-steps per gas step
   DragLaw drag_law = DragLaw::hoelzer_sommerfeld;

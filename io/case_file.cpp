@@ -605,6 +605,15 @@ GasConfig read_gas(const Section& top) {
     g.cells_z = whole(n.z, "z (height)", 2);
   }
   s.read("dem_steps_per_gas_step", g.dem_steps_per_gas_step, 1, 100000);
+  if (s.has("hold")) {
+    const Section h = s.child("hold");
+    h.require("steady_window", "[s]: the pseudo-steady test's window");
+    h.read("steady_window", g.hold_steady_window, positive());
+    const bool has_min = h.read("min_time", g.hold_min_time, non_negative());
+    h.check_keys();
+    if (!has_min || g.hold_min_time < 2 * g.hold_steady_window) g.hold_min_time = 2 * g.hold_steady_window;
+    if (!g.sweep_velocities.empty()) h.fail("steady_window", "holds one velocity until steady; a sweep holds its levels");
+  }
   s.read_choice("drag_law", g.drag_law, drag_laws);
   s.read_choice("start", g.start, gas_starts);
   s.read("probe_height", g.probe_height, non_negative());

@@ -586,6 +586,23 @@ TEST(CaseFile, GasSweepIsReadAndChecked) {
                "case.yaml: gas.sweep.velocity: unknown key (did you mean 'velocities'?)");
 }
 
+TEST(CaseFile, GasHoldIsReadAndChecked) {
+  const std::string gas = kMinimal + "gas:\n  cells: [4, 1, 40]\n  superficial_velocity: 0.5\n";
+  const CaseConfig c = parse_case(gas + "  hold:\n    steady_window: 0.05\n", "x");
+  EXPECT_EQ(c.gas.hold_steady_window, 0.05);
+  EXPECT_EQ(c.gas.hold_min_time, 0.1);  // two windows at least
+  EXPECT_EQ(parse_case(gas + "  hold:\n    steady_window: 0.05\n    min_time: 0.5\n", "x").gas.hold_min_time, 0.5);
+  EXPECT_EQ(parse_case(gas, "x").gas.hold_steady_window, 0);
+  EXPECT_ERROR(gas + "  hold:\n    min_time: 0.5\n",
+               "case.yaml: gas.hold.steady_window: required key missing ([s]: the pseudo-steady test's window)");
+  EXPECT_ERROR(gas + "  hold:\n    steady_window: 0\n", "case.yaml: gas.hold.steady_window: must be positive, got 0");
+  EXPECT_ERROR(gas + "  hold:\n    steady_window: 0.05\n    window: 1\n",
+               "case.yaml: gas.hold.window: unknown key (known keys: steady_window, min_time)");
+  EXPECT_ERROR(kMinimal + "gas:\n  cells: [4, 1, 40]\n  sweep:\n    velocities: [0.1]\n    hold_time: 0.1\n"
+                          "  hold:\n    steady_window: 0.05\n",
+               "case.yaml: gas.hold.steady_window: holds one velocity until steady; a sweep holds its levels");
+}
+
 TEST(CaseFile, GasTurbulenceKeysAreReadAndChecked) {
   const std::string gas = kMinimal + "gas:\n  cells: [4, 1, 40]\n  superficial_velocity: 0.5\n";
   EXPECT_EQ(parse_case(gas, "x").gas.turbulence, fluidize::GasTurbulence::laminar);

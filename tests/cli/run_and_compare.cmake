@@ -1,7 +1,8 @@
 # Runs `fluidize run` in two ways that must end bitwise identical, then compares checkpoints.
 #   MODE=threads: the same case with OMP_NUM_THREADS=1 and 2.
 #   MODE=restart: straight to STEPS, versus STEPS/2, restart, STEPS.
-# cmake -DFLUIDIZE=exe -DCOMPARE=exe -DCASE=file -DWORK=dir -DSTEPS=n -DMODE=m -P run_and_compare.cmake
+# cmake -DFLUIDIZE=exe -DCOMPARE=exe -DCASE=file -DWORK=dir -DSTEPS=n -DMODE=m [-DEXPECT_STATUS=s]
+#       -P run_and_compare.cmake   (EXPECT_STATUS: the status summary.json must end with)
 file(REMOVE_RECURSE "${WORK}")
 function(run_fluidize threads out)
   execute_process(COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=${threads} OMP_PROC_BIND=false
@@ -33,5 +34,11 @@ file(READ "${WORK}/a/timeseries.csv" ta)
 file(READ "${WORK}/b/timeseries.csv" tb)
 if(NOT ta STREQUAL tb)
   message(FATAL_ERROR "timeseries.csv differs (${MODE})")
+endif()
+if(DEFINED EXPECT_STATUS)
+  file(READ "${WORK}/a/summary.json" summary)
+  if(NOT summary MATCHES "\"status\": \"${EXPECT_STATUS}\"")
+    message(FATAL_ERROR "the run did not end with status ${EXPECT_STATUS}")
+  endif()
 endif()
 message(STATUS "identical (${MODE})")
