@@ -24,8 +24,12 @@ Moments moments_of(const std::vector<double>& v) {
   return m;
 }
 
+// A batch mean of fewer samples makes the standard error itself too uncertain: with two or three
+// per batch the test passed on a bed still falling.
+constexpr int min_batch_samples = 4;
+
 // The mean of the samples in [begin, end) (or [begin, end] with `closed`) and its batch-means
-// standard error; false when a batch is empty.
+// standard error; false when a batch has fewer than min_batch_samples.
 bool window_statistics(const std::vector<double>& t, const std::vector<double>& x, double begin, double end,
                        bool closed, int batches, Moments& all, double& standard_error, int& samples) {
   std::vector<double> values;
@@ -38,7 +42,7 @@ bool window_statistics(const std::vector<double>& t, const std::vector<double>& 
   }
   std::vector<double> means;
   for (const auto& b : batch) {
-    if (b.empty()) return false;
+    if (static_cast<int>(b.size()) < min_batch_samples) return false;
     means.push_back(moments_of(b).mean);
   }
   all = moments_of(values);

@@ -14,7 +14,8 @@ namespace fluidize {
 // coordination number): the last 2 x `window` seconds of it, split into two successive windows,
 // each into `batches` batches. Steady when the windows' means agree within `z` of their
 // batch-means standard errors combined, |m1 - m2| <= z sqrt(se1^2 + se2^2) (batch means, so that
-// correlated samples do not shrink the error), or within `absolute_tolerance`.
+// correlated samples do not shrink the error), or within `absolute_tolerance`. Each batch needs
+// four samples or more, else the window is not judged (not steady, note says so).
 struct SteadyCriterion {
   double window = 0;              // [s]
   int batches = 5;

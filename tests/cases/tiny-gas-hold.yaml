@@ -1,6 +1,7 @@
 # tiny-gas.yaml held only until steady (gas.hold): the run ends, status "steady", once the pressure
-# drop, the coordination number and the kinetic energy are steady over two windows of 1 ms: at
-# step 620, after the restart of the 1000-step restart test, so the stop is tested across it.
+# drop, the coordination number and the kinetic energy are steady over two windows of 1.5 ms (21
+# gas steps each: four per batch, the least the test judges): at step 22,500 (t = 0.081 s, the
+# bed at rest), after the restart at step 15,000 of the 30,000-step restart test.
 name: tiny-gas-hold
 seed: 5
 particles:
@@ -26,4 +27,4 @@ gas:
   dem_steps_per_gas_step: 20
   start: immediately
   hold:
-    steady_window: 0.001
+    steady_window: 0.0015
