@@ -38,10 +38,11 @@ bool same(const Map& a, const Map& b, const char* kind) {
       }
     }
   }
-  if (a.size() != b.size()) {
-    std::cerr << kind << ": the second checkpoint has extra entries\n";
-    return false;
-  }
+  for (const auto& entry : b)
+    if (!ignored.count(entry.first) && !a.count(entry.first)) {
+      std::cerr << kind << " '" << entry.first << "' only in the second checkpoint\n";
+      return false;
+    }
   return true;
 }
 
