@@ -191,12 +191,14 @@ int CaseRun::start_or_resume() {
     }
   } else {
     try {
-      if (coupler_ && config_.gas.start == GasStart::immediately) start_gas_now();
       if (packing_) {
+        // The packing first: the gas starts on its bed.
         solver_.restart_from(*packing_);
+        if (coupler_ && config_.gas.start == GasStart::immediately) start_gas_now();
         std::cerr << "fluidize: starting from the packing " << opt_.from_path << " (" << packing_->id.size()
                   << " particles)\n";
       } else {
+        if (coupler_ && config_.gas.start == GasStart::immediately) start_gas_now();
         solver_.initialize();
       }
     } catch (const std::exception& e) {

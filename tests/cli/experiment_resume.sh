@@ -16,6 +16,20 @@ grep -q '"umf"' "$work/a/results.json" || fail "results.json lacks U_mf"
 grep -q 'Abrahamsen-Geldart' "$work/out" || fail "no correlations printed"
 grep -q -- '--array=0-2' "$work/a/slurm.sh" || fail "slurm.sh lacks the job array"
 for p in "$work"/a/points/*/; do grep -q '"started_from_packing"' "$p/summary.json" || fail "$p did not start from the packing"; done
+# Each point's gas starts on the packing's bed: its first bed height (twice the particles' mean
+# height) is the packing's last snapshot's.
+if /usr/bin/python3 -c 'import h5py' 2>/dev/null; then
+  snapshot=$(ls "$work"/a/packing/particles_*.h5 | tail -1)
+  for p in "$work"/a/points/*/; do
+    /usr/bin/python3 - "$snapshot" "$p/timeseries.csv" <<'PY' || fail "$p: its gas did not start on the packing's bed"
+import csv, sys, h5py
+z = h5py.File(sys.argv[1], "r")["position"][:, 2]
+first = next(csv.DictReader(open(sys.argv[2])))
+expected, got = 2 * z.mean(), float(first["bed_height"])
+sys.exit(0 if abs(got - expected) <= 1e-9 * expected else f"bed height {got}, the packing's {expected}")
+PY
+  done
+fi
 if /usr/bin/python3 -c 'import numpy, matplotlib' 2>/dev/null; then
   [[ -s "$work/a/pressure_drop_vs_velocity.png" && -s "$work/a/pressure_drop_vs_time.png" ]] || fail "no figures drawn"
 fi
