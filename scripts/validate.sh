@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The long physics validation, too long for CI: the full coarse-bed acceptance of the gas coupling
 # (examples/coarse-bed-pressure-curve.yaml, 12,000 spheres, about 35 minutes on 2 cores; CI runs
-# its short version). Builds the openmp preset, runs the tests labelled `validation`, and adds a
-# row with the date, the commit, the machine and the figures to docs/validation.md.
+# its short version) and the coarse-sphere experiment (U_mf and U_mb, about 5 minutes). Builds the
+# openmp preset, runs the tests labelled `validation`, and adds a row with the date, the commit,
+# the machine and the figures of the pressure curve to docs/validation.md (the experiment's are
+# printed by its test and in build/openmp/tests/validation_coarse_experiment/results.json).
 source "$(dirname "$0")/common.sh"
 bash scripts/install-deps.sh
 build_preset openmp

@@ -175,6 +175,11 @@ add_cli_script_test(cli_run_kill_and_restart_loop kill_and_restart_loop.sh $<TAR
 add_cli_script_test(cli_run_from_packing run_from_packing.sh $<TARGET_FILE:compare_checkpoints> ${_tiny})
 add_cli_script_test(cli_experiment_resume experiment_resume.sh $<TARGET_FILE:compare_checkpoints>
                     ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-experiment/experiment.yaml)
+if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "openmp")
+  add_cli_script_test(validation_coarse_experiment coarse_experiment_validation.sh
+                      ${PROJECT_SOURCE_DIR}/examples/experiments/coarse-spheres/experiment.yaml)
+  set_tests_properties(validation_coarse_experiment PROPERTIES PROCESSORS 2 TIMEOUT 1800 LABELS validation)
+endif()
 set_tests_properties(cli_run_kill_and_restart_loop PROPERTIES PROCESSORS 2)
 add_test(NAME cli_run_overlap_guard COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
          "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/guard-overlap.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_guard;-q;--overwrite"
