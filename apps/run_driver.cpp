@@ -79,6 +79,7 @@ class CaseRun {
   int finish();
 
  private:
+  int read_starting_state();
   Coupler* gas() { return coupler_ ? &*coupler_ : nullptr; }
   // The gas fields go into snapshots once the gas is on.
   const Coupler* gas_for_snapshot() const { return coupler_ && record_.active ? &*coupler_ : nullptr; }
@@ -113,10 +114,10 @@ class CaseRun {
   double wall_ = 0;
 };
 
-int CaseRun::set_up() {
-  namespace fs = std::filesystem;
-  // The restart's checkpoint first: the output directory is claimed (and with --overwrite
-  // emptied) only for a checkpoint of this case.
+// The state a run starts from besides a fresh pour: its own checkpoint (--restart, which must be
+// this case's) or another run's packing (--from). Read before the output directory is claimed
+// (and with --overwrite emptied), so a refused one touches nothing.
+int CaseRun::read_starting_state() {
   if (!opt_.restart_path.empty()) {
     try {
       restart_ = read_checkpoint(opt_.restart_path);
@@ -145,6 +146,12 @@ int CaseRun::set_up() {
       return cli::exit_usage;
     }
   }
+  return 0;
+}
+
+int CaseRun::set_up() {
+  namespace fs = std::filesystem;
+  if (const int rc = read_starting_state()) return rc;
   try {
     directory_.emplace(
         OutputClaim{opt_.output_dir, case_hash_, opt_.case_path, !opt_.restart_path.empty(), opt_.overwrite});
