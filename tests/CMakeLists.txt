@@ -168,6 +168,7 @@ endfunction()
 add_cli_script_test(cli_run_one_run_per_directory one_run_per_directory.sh ${_tiny}
                     ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-cohesive-packing.yaml)
 add_cli_script_test(cli_run_full_disk full_disk.sh ${_tiny})
+set_tests_properties(cli_run_full_disk PROPERTIES SKIP_RETURN_CODE 77)
 add_cli_script_test(cli_run_damaged_checkpoint_refused damaged_checkpoint_refused.sh $<TARGET_FILE:damage_checkpoint>
                     ${_tiny})
 add_cli_script_test(cli_run_extreme_inputs_refused extreme_inputs_refused.sh ${_tiny})

@@ -22,6 +22,11 @@ if [[ $(id -u) -eq 0 ]] && mount -t tmpfs -o size=${disk_kib}k fluidize-test "$w
   reason="No space left on device"
   rc=0
   "$fluidize" run "$work/case.yaml" -o "$work/disk/out" -q --max-steps 3000 >"$work/out" 2>"$work/err" || rc=$?
+elif [[ $(id -u) -eq 0 ]]; then
+  # Root without mount (a container without the capability): permissions do not stop root, and
+  # no other way to fill a disk is at hand.
+  echo "skipped: running as root, but a tmpfs cannot be mounted here"
+  exit 77
 else
   reason="Permission denied"
   "$fluidize" run "$work/case.yaml" -o "$work/disk/out" -q --max-steps 300000 >"$work/out" 2>"$work/err" &
