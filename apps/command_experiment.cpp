@@ -1,5 +1,6 @@
 // fluidize experiment FILE -o DIR: pours the packing once (DIR/packing), runs every velocity from
-// it (DIR/points/u_*), several at a time with --jobs, each as a `fluidize run` of its own, and
+// it (DIR/points/u_*; or one ramp up and down, DIR/ramp), several at a time with --jobs, each as a
+// `fluidize run` of its own, and
 // rewrites DIR/results.csv and DIR/results.json after every finished point. Resumable: a finished
 // point (its .experiment-done marker) is never run again, an interrupted one continues from its
 // checkpoint. DIR/slurm.sh runs the same points as a job array.
@@ -96,7 +97,7 @@ std::string slurm_script(const ExperimentOptions& o, const ExperimentPlan& plan)
          "#   sbatch --dependency=afterany:$array --wrap \"" + self + " experiment " + file + " -o " + dir +
          " --collect\"\n"
          "#SBATCH --job-name=fluidize-experiment\n"
-         "#SBATCH --array=0-" + std::to_string(plan.velocities.size() - 1) + "\n"
+         "#SBATCH --array=0-" + std::to_string((plan.ramp ? 1 : plan.velocities.size()) - 1) + "\n"
          "#SBATCH --cpus-per-task=2\n"
          "export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-2}\n"
          "exec " + self + " experiment " + file + " -o " + dir + " --point \"$SLURM_ARRAY_TASK_ID\"\n";
@@ -112,9 +113,10 @@ int run_experiment(const ExperimentOptions& o) {
     std::cerr << "fluidize experiment: " << e.what() << "\n";
     return exit_usage;
   }
-  if (o.point >= static_cast<int>(plan.velocities.size())) {
-    std::cerr << "fluidize experiment: --point " << o.point << ": the experiment has " << plan.velocities.size()
-              << " points (0 to " << plan.velocities.size() - 1 << ")\n";
+  const std::size_t runs = plan.ramp ? 1 : plan.velocities.size();  // a ramp is one run
+  if (o.point >= static_cast<int>(runs)) {
+    std::cerr << "fluidize experiment: --point " << o.point << ": the experiment has " << runs << " run(s) (0 to "
+              << runs - 1 << ")\n";
     return exit_usage;
   }
   const fs::path dir(o.output_dir), packing_dir = dir / "packing";
@@ -129,8 +131,13 @@ int run_experiment(const ExperimentOptions& o) {
   const int threads = std::getenv("OMP_NUM_THREADS") ? std::max(1, std::atoi(std::getenv("OMP_NUM_THREADS")))
                                                      : std::max(1, cores / jobs);
   std::vector<PointResult> finished;
+  const fs::path ramp_dir = dir / "ramp";
   auto collect = [&]() {
     finished.clear();
+    if (plan.ramp) {
+      if (is_done(ramp_dir)) finished = ramp_results((ramp_dir / "timeseries.csv").string(), plan);
+      return write_results(dir.string(), plan, finished);
+    }
     for (double u : plan.velocities) {
       const fs::path p = dir / "points" / point_name(u);
       if (is_done(p)) finished.push_back(point_result((p / "timeseries.csv").string(), u, plan));
@@ -160,7 +167,18 @@ int run_experiment(const ExperimentOptions& o) {
   if (!is_done(packing_dir)) queue.push_back(run_job("packing", packing_dir, plan.packing_path, ""));
   const std::string packing = (packing_dir / "checkpoint.h5").string();
   std::size_t points_total = 0, points_skipped = 0;
-  for (std::size_t k = 0; k < plan.velocities.size() && !o.packing_only; ++k) {
+  if (plan.ramp && !o.packing_only) {
+    ++points_total;
+    if (is_done(ramp_dir)) {
+      ++points_skipped;
+    } else {
+      fs::create_directories(ramp_dir, ec);
+      const std::string case_path = (ramp_dir / "case.yaml").string();
+      write_file_atomically(case_path, ramp_case_text(plan));
+      queue.push_back(run_job("ramp", ramp_dir, case_path, packing));
+    }
+  }
+  for (std::size_t k = 0; k < plan.velocities.size() && !o.packing_only && !plan.ramp; ++k) {
     if (o.point >= 0 && static_cast<int>(k) != o.point) continue;
     ++points_total;
     const fs::path p = dir / "points" / point_name(plan.velocities[k]);

@@ -79,12 +79,12 @@ ExperimentPlan read_experiment(const std::string& path) {
   if (!top.IsMap()) throw ExperimentFileError(path + ": an experiment file is a map of keys");
   const std::set<std::string> known{"packing",       "gas_case",           "velocities",   "velocities_over_umf",
                                     "umf_correlation", "umf_porosity",     "steady_window", "bubbling_threshold",
-                                    "weight_level"};
+                                    "weight_level", "protocol", "ramp_hold"};
   for (const auto& item : top) {
     const std::string key = item.first.as<std::string>();
     if (!known.count(key))
       fail(path, key, "unknown key (known: packing, gas_case, velocities or velocities_over_umf with umf_correlation "
-                      "and umf_porosity, steady_window, bubbling_threshold, weight_level)");
+                      "and umf_porosity, steady_window, bubbling_threshold, weight_level, protocol, ramp_hold)");
   }
   ExperimentPlan plan;
   plan.path = path;
@@ -127,6 +127,20 @@ ExperimentPlan read_experiment(const std::string& path) {
   plan.steady_window = positive_number(path, top, "steady_window", 0, true);
   plan.bubbling_threshold = positive_number(path, top, "bubbling_threshold", plan.bubbling_threshold, false);
   plan.weight_level = positive_number(path, top, "weight_level", plan.weight_level, false);
+  if (const YAML::Node p = top["protocol"]) {
+    const std::string protocol = p.IsScalar() ? p.as<std::string>() : "";
+    if (protocol != "points" && protocol != "ramp")
+      fail(path, "protocol", "must be points (a run per velocity) or ramp (one run up and down), got '" + protocol + "'");
+    plan.ramp = protocol == "ramp";
+  }
+  if (plan.ramp) {
+    plan.ramp_hold = positive_number(path, top, "ramp_hold", 0, true);
+    if (plan.ramp_hold < 2 * plan.steady_window)
+      fail(path, "ramp_hold", "must be at least two steady windows (2 x steady_window)");
+    if (plan.velocities.size() < 2) fail(path, "velocities", "a ramp needs two velocities or more");
+  } else if (top["ramp_hold"]) {
+    fail(path, "ramp_hold", "only with protocol: ramp");
+  }
 
   if (plan.packing.gas.enabled) fail(path, "packing", plan.packing_path + " has a gas section; the pour is DEM only");
   if (!plan.gas_case.gas.enabled) fail(path, "gas_case", plan.gas_case_path + " has no gas section");
@@ -136,6 +150,25 @@ ExperimentPlan read_experiment(const std::string& path) {
   if (!difference.empty())
     fail(path, "gas_case", plan.gas_case_path + " does not fit the packing: it differs in " + difference);
   return plan;
+}
+
+std::string ramp_case_text(const ExperimentPlan& plan) {
+  YAML::Node c = YAML::Load(plan.gas_case.source_text);
+  c["gas"].remove("superficial_velocity");
+  c["gas"].remove("hold");
+  std::vector<double> levels(plan.velocities);
+  levels.insert(levels.end(), plan.velocities.rbegin() + 1, plan.velocities.rend());
+  YAML::Node sweep;
+  for (double u : levels) sweep["velocities"].push_back(u);
+  sweep["hold_time"] = plan.ramp_hold;
+  c["gas"]["sweep"] = sweep;
+  // The sweep ends the run; end_time only bounds it, with room for the rounding to gas steps.
+  c["time"]["end_time"] = 2 * plan.ramp_hold * static_cast<double>(levels.size());
+  c["name"] = (plan.gas_case.name.empty() ? std::string("ramp") : plan.gas_case.name) + "-ramp";
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << c;
+  return std::string("# written by fluidize experiment from ") + plan.gas_case_path + "\n" + out.c_str() + "\n";
 }
 
 std::string point_name(double velocity) {

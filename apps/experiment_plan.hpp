@@ -12,6 +12,8 @@
 //   steady_window: 0.05        # [s]: the pseudo-steady test and statistics (docs/experiments.md)
 //   bubbling_threshold: 0.02   # U_mb: std/mean of the pressure drop crossing it [-]
 //   weight_level: 1.0          # U_mf's plain definition: the drop reaching this share of the weight
+//   protocol: points           # points: a run per velocity; ramp: one run up the velocities and
+//   ramp_hold: 0.2             #   down again, each level held ramp_hold [s] (>= 2 steady windows)
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,6 +38,8 @@ struct ExperimentPlan {
   double steady_window = 0;
   double bubbling_threshold = 0.02;
   double weight_level = 1.0;
+  bool ramp = false;         // protocol: ramp
+  double ramp_hold = 0;      // [s] per level
   CaseConfig packing;        // both cases, read and checked
   CaseConfig gas_case;
 };
@@ -49,6 +53,10 @@ ExperimentPlan read_experiment(const std::string& path);
 // the experiment's window unless the case has a gas.hold (each point then ends once steady, at
 // the latest at its end_time), and its name suffixed: written for one point. The same inputs give the same text, so a resumed point keeps its case.
 std::string point_case_text(const ExperimentPlan& plan, double velocity);
+
+// The ramp's case: the gas case with a gas.sweep up the velocities and down again, each level
+// held ramp_hold, and an end_time the sweep ends before.
+std::string ramp_case_text(const ExperimentPlan& plan);
 
 // The point's directory name inside DIR/points: u_0.00400 (velocity in m/s).
 std::string point_name(double velocity);

@@ -69,35 +69,68 @@ double buoyant_weight_per_area(const CaseConfig& c) {
   return bed_weight(c).buoyant / (c.domain.width * c.domain.thickness);
 }
 
-PointResult point_result(const std::string& path, double velocity, const ExperimentPlan& plan) {
+namespace {
+
+// The rows with the gas on, the columns the results use.
+struct GasSeries {
+  std::vector<double> t, velocity, dp, coordination, floor_z, wall_z, height, porosity;
+  void push(const GasSeries& from, std::size_t i) {
+    t.push_back(from.t[i]), velocity.push_back(from.velocity[i]), dp.push_back(from.dp[i]);
+    coordination.push_back(from.coordination[i]), floor_z.push_back(from.floor_z[i]);
+    wall_z.push_back(from.wall_z[i]), height.push_back(from.height[i]), porosity.push_back(from.porosity[i]);
+  }
+};
+
+GasSeries read_gas_series(const std::string& path) {
   const auto columns = read_columns(path);
   const auto& active = column(columns, "gas_active", path);
-  std::vector<double> t, dp, coordination, floor_z, wall_z, height, porosity;
-  const auto& time = column(columns, "time", path);
-  const auto& drop = column(columns, "pressure_drop_dynamic", path);
-  const auto& coord = column(columns, "mean_coordination", path);
-  const auto& floor = column(columns, "floor_force_z", path);
-  const auto& wall = column(columns, "wall_force_z", path);
-  const auto& bed = column(columns, "bed_height", path);
-  const auto& eps = column(columns, "bed_porosity", path);
-  for (std::size_t i = 0; i < time.size(); ++i) {
-    if (active[i] == 0) continue;
-    t.push_back(time[i]), dp.push_back(drop[i]), coordination.push_back(coord[i]);
-    floor_z.push_back(floor[i]), wall_z.push_back(wall[i]), height.push_back(bed[i]), porosity.push_back(eps[i]);
-  }
+  const std::vector<const std::vector<double>*> c{
+      &column(columns, "time", path),          &column(columns, "superficial_velocity", path),
+      &column(columns, "pressure_drop_dynamic", path), &column(columns, "mean_coordination", path),
+      &column(columns, "floor_force_z", path), &column(columns, "wall_force_z", path),
+      &column(columns, "bed_height", path),    &column(columns, "bed_porosity", path)};
+  GasSeries all{*c[0], *c[1], *c[2], *c[3], *c[4], *c[5], *c[6], *c[7]}, gas;
+  for (std::size_t i = 0; i < active.size(); ++i)
+    if (active[i] != 0) gas.push(all, i);
+  return gas;
+}
+
+PointResult statistics_of(const GasSeries& g, double velocity, const std::string& branch, const ExperimentPlan& plan) {
   const SteadyCriterion criterion{plan.steady_window, 5, 2, 0};
   PointResult r;
   r.velocity = velocity;
-  r.pressure = steady_window(t, dp, criterion);
-  r.coordination = steady_window(t, coordination, criterion);
+  r.branch = branch;
+  r.pressure = steady_window(g.t, g.dp, criterion);
+  r.coordination = steady_window(g.t, g.coordination, criterion);
   // As summary.json reports them: over the weight, the gas force including the buoyancy.
   const double weight = bed_weight(plan.gas_case).weight;
   const double begin = r.pressure.begin;
-  r.floor_share = window_mean(t, floor_z, begin) / weight;
-  r.wall_share = (window_mean(t, wall_z, begin) - window_mean(t, floor_z, begin)) / weight;  // wall_force_z has the floor
-  r.bed_height = window_mean(t, height, begin);
-  r.bed_porosity = window_mean(t, porosity, begin);
+  r.floor_share = window_mean(g.t, g.floor_z, begin) / weight;
+  r.wall_share = (window_mean(g.t, g.wall_z, begin) - window_mean(g.t, g.floor_z, begin)) / weight;  // has the floor
+  r.bed_height = window_mean(g.t, g.height, begin);
+  r.bed_porosity = window_mean(g.t, g.porosity, begin);
   return r;
+}
+
+}  // namespace
+
+PointResult point_result(const std::string& path, double velocity, const ExperimentPlan& plan) {
+  return statistics_of(read_gas_series(path), velocity, "points", plan);
+}
+
+std::vector<PointResult> ramp_results(const std::string& path, const ExperimentPlan& plan) {
+  const GasSeries g = read_gas_series(path);
+  std::vector<PointResult> levels;
+  const std::size_t rising = plan.velocities.size();
+  for (std::size_t begin = 0; begin < g.t.size();) {
+    std::size_t end = begin;
+    while (end < g.t.size() && g.velocity[end] == g.velocity[begin]) ++end;
+    GasSeries level;
+    for (std::size_t i = begin; i < end; ++i) level.push(g, i);
+    levels.push_back(statistics_of(level, g.velocity[begin], levels.size() < rising ? "up" : "down", plan));
+    begin = end;
+  }
+  return levels;
 }
 
 std::string write_results(const std::string& directory, const ExperimentPlan& plan,
@@ -105,31 +138,42 @@ std::string write_results(const std::string& directory, const ExperimentPlan& pl
   namespace corr = correlations;
   const double w = buoyant_weight_per_area(plan.gas_case);
   std::ostringstream csv;
-  csv << "velocity_m_s,pressure_drop_Pa,pressure_drop_std_Pa,drop_over_weight,fluctuation,steady,window_begin_s,"
+  csv << "branch,velocity_m_s,pressure_drop_Pa,pressure_drop_std_Pa,drop_over_weight,fluctuation,steady,window_begin_s,"
          "window_end_s,coordination,coordination_steady,floor_share,side_wall_share,bed_height_m,bed_porosity\n";
   std::vector<CurvePoint> curve;
   for (const PointResult& p : points) {
     const SteadyWindow& s = p.pressure;
-    csv << number(p.velocity) << ',' << number(s.mean) << ',' << number(s.standard_deviation) << ','
+    csv << p.branch << ',' << number(p.velocity) << ',' << number(s.mean) << ',' << number(s.standard_deviation) << ','
         << number(s.mean / w) << ',' << number(s.mean != 0 ? s.standard_deviation / std::abs(s.mean) : 0) << ','
         << (s.steady ? 1 : 0) << ',' << number(s.begin) << ',' << number(s.end) << ',' << number(p.coordination.mean)
         << ',' << (p.coordination.steady ? 1 : 0) << ',' << number(p.floor_share) << ',' << number(p.wall_share)
         << ',' << number(p.bed_height) << ',' << number(p.bed_porosity) << '\n';
-    curve.push_back({p.velocity, s.mean, s.standard_deviation});
+    if (p.branch == "points") curve.push_back({p.velocity, s.mean, s.standard_deviation});
   }
+  // A ramp: U_mf from the decreasing branch (the increasing one carries the packing's history),
+  // U_mb from the increasing one; the increasing branch's U_mf is reported beside.
+  std::vector<CurvePoint> rising, falling;
+  for (const PointResult& p : points) {
+    if (p.branch == "up") rising.push_back({p.velocity, p.pressure.mean, p.pressure.standard_deviation});
+    if (p.branch == "down") falling.push_back({p.velocity, p.pressure.mean, p.pressure.standard_deviation});
+  }
+  if (!rising.empty()) falling.push_back(rising.back());  // the top level belongs to both branches
   write_file_atomically((std::filesystem::path(directory) / "results.csv").string(), csv.str());
 
-  const MinimumFluidization mf = minimum_fluidization(curve, w, plan.weight_level);
-  const MinimumBubbling mb = minimum_bubbling(curve, plan.bubbling_threshold);
+  const bool ramp = !rising.empty();
+  const MinimumFluidization mf = minimum_fluidization(ramp ? falling : curve, w, plan.weight_level);
+  const MinimumBubbling mb = minimum_bubbling(ramp ? rising : curve, plan.bubbling_threshold);
+  const MinimumFluidization mf_rising = minimum_fluidization(rising, w, plan.weight_level);
   // The correlations for the first particle kind, at the porosity of the last fixed-bed point.
   const ParticleKindConfig& kind = plan.gas_case.particles.front();
   const Shape& shape = plan.gas_case.derived.shapes.front();
   const corr::Powder powder{kind.diameter, kind.density};
   const corr::Fluid fluid{plan.gas_case.gas.density, plan.gas_case.gas.viscosity};
   const double g = norm(plan.gas_case.gravity);
-  double eps_mf = points.empty() ? 0 : points.front().bed_porosity;
+  double eps_mf = points.empty() ? 0 : points.front().bed_porosity, eps_velocity = 0;
   for (const PointResult& p : points)
-    if (mf.found && p.velocity <= mf.bracket_low) eps_mf = p.bed_porosity;
+    if (mf.found && p.branch != "up" && p.velocity <= mf.bracket_low && p.velocity >= eps_velocity)
+      eps_mf = p.bed_porosity, eps_velocity = p.velocity;
   const double alpha = kind.aspect_ratio;
   const double sphericity = spheroid_sphericity(shape.semi_axes.x, shape.semi_axes.z);
 
@@ -154,7 +198,13 @@ std::string write_results(const std::string& directory, const ExperimentPlan& pl
   JsonObject out;
   out.set("experiment", plan.path).set("points", static_cast<int>(points.size()));
   out.set("bed_buoyant_weight_per_area_Pa", w).set("aspect_ratio", alpha).set("diameter_m", kind.diameter);
+  out.set("protocol", ramp ? "ramp (U_mf from the decreasing branch, U_mb from the increasing)" : "points");
   out.set("umf", umf).set("umb", umb);
+  if (ramp)
+    out.set("umf_increasing_branch", JsonObject()
+                                         .set("found", mf_rising.found)
+                                         .set("velocity_m_s", mf_rising.velocity)
+                                         .set("plateau_over_weight", mf_rising.plateau));
   out.set("fluidization_index", mf.found && mb.found ? mb.velocity / mf.velocity : 0.0);
   out.set("correlations", c);
   write_file_atomically((std::filesystem::path(directory) / "results.json").string(), out.dump() + "\n");

@@ -118,6 +118,9 @@ TEST(SteadyWindow, TransientIsNotSteadyItsTailIs) {
   const auto too_short = fluidize::steady_window(short_t, short_x, c);
   EXPECT_FALSE(too_short.steady);
   EXPECT_EQ(too_short.note, "the series is shorter than two windows");
+  // Not judged, but its statistics are still those of its last window (t 0.049 .. 0.149 s).
+  EXPECT_EQ(too_short.samples, 101);
+  EXPECT_NEAR(too_short.mean, 1 + 0.5 * 0.2 / 0.1 * (std::exp(-0.049 / 0.2) - std::exp(-0.149 / 0.2)), 0.003);
 }
 
 TEST(PowerLawFit, RecoversKnownExponents) {

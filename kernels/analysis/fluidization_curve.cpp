@@ -28,8 +28,9 @@ Moments moments_of(const std::vector<double>& v) {
 // per batch the test passed on a bed still falling.
 constexpr int min_batch_samples = 4;
 
-// The mean of the samples in [begin, end) (or [begin, end] with `closed`) and its batch-means
-// standard error; false when a batch has fewer than min_batch_samples.
+// The moments of the samples in [begin, end) (or [begin, end] with `closed`) and their
+// batch-means standard error; false (the moments still set) when a batch has fewer than
+// min_batch_samples.
 bool window_statistics(const std::vector<double>& t, const std::vector<double>& x, double begin, double end,
                        bool closed, int batches, Moments& all, double& standard_error, int& samples) {
   std::vector<double> values;
@@ -40,14 +41,14 @@ bool window_statistics(const std::vector<double>& t, const std::vector<double>& 
     const int b = std::min(batches - 1, static_cast<int>((t[i] - begin) / (end - begin) * batches));
     batch[b].push_back(x[i]);
   }
+  all = moments_of(values);
+  samples = static_cast<int>(values.size());
   std::vector<double> means;
   for (const auto& b : batch) {
     if (static_cast<int>(b.size()) < min_batch_samples) return false;
     means.push_back(moments_of(b).mean);
   }
-  all = moments_of(values);
   standard_error = moments_of(means).standard_deviation / std::sqrt(static_cast<double>(batches));
-  samples = static_cast<int>(values.size());
   return true;
 }
 
@@ -106,24 +107,27 @@ SteadyWindow steady_window(const std::vector<double>& t, const std::vector<doubl
   }
   const double end = t.back();
   const double middle = t.back() - c.window, begin = middle - c.window;
-  if (t.front() > begin) {
-    w.note = "the series is shorter than two windows";
-    return w;
-  }
+  // The statistics are over the last window whatever the verdict; the verdict needs two windows.
   Moments first, second;
   double se1 = 0, se2 = 0;
   int n1 = 0, n2 = 0;
-  if (!window_statistics(t, x, begin, middle, false, c.batches, first, se1, n1) ||
-      !window_statistics(t, x, middle, end, true, c.batches, second, se2, n2)) {
-    w.note = "too few samples for the batches";
-    return w;
-  }
-  w.begin = middle;
+  const bool last_batched = window_statistics(t, x, std::max(middle, t.front()), end, true, c.batches, second, se2, n2);
+  const bool first_batched = window_statistics(t, x, begin, middle, false, c.batches, first, se1, n1);
+  const bool batched = last_batched && first_batched;
+  w.begin = std::max(middle, t.front());
   w.end = end;
   w.mean = second.mean;
   w.standard_deviation = second.standard_deviation;
   w.earlier_mean = first.mean;
   w.samples = n2;
+  if (t.front() > begin) {
+    w.note = "the series is shorter than two windows";
+    return w;
+  }
+  if (!batched) {
+    w.note = "too few samples for the batches";
+    return w;
+  }
   w.difference_bound = c.z * std::sqrt(se1 * se1 + se2 * se2);
   const double difference = std::abs(second.mean - first.mean);
   w.steady = difference <= w.difference_bound || difference <= c.absolute_tolerance;

@@ -25,8 +25,9 @@ struct SteadyCriterion {
 
 struct SteadyWindow {
   bool steady = false;
-  std::string note;            // why not (too short a series), or empty
-  double begin = 0, end = 0;   // the second window [s]: the statistics below are over it
+  std::string note;            // why it was not judged (too short a series, too few samples), or empty
+  double begin = 0, end = 0;   // the last window [s] (from the series' start if shorter): the
+                               // statistics below are over it, judged or not
   double mean = 0, standard_deviation = 0;
   double earlier_mean = 0;     // the first window's mean
   double difference_bound = 0; // z sqrt(se1^2 + se2^2)
