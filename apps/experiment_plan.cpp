@@ -53,19 +53,34 @@ std::string correlation_words() { return "wen_yu, baeyens_geldart, ergun or pape
 // eps, 0 when eps is 0); -1 for an unknown name.
 double correlation_umf(const CaseConfig& c, const std::string& name, double eps) {
   namespace corr = correlations;
-  const ParticleKindConfig& kind = c.particles.front();
-  const corr::Powder powder{kind.diameter, kind.density};
-  const corr::Fluid fluid{c.gas.density, c.gas.viscosity};
-  const double g = norm(c.gravity);
-  const Shape& s = c.derived.shapes.front();
-  if (name == "wen_yu") return corr::wen_yu_umf(powder, fluid, g);
-  if (name == "baeyens_geldart") return corr::baeyens_geldart_umf(powder, fluid, g);
-  if (name == "ergun") return eps > 0 ? corr::ergun_umf(powder, fluid, g, eps, spheroid_sphericity(s.semi_axes.x, s.semi_axes.z)) : 0;
-  if (name == "paper_eq11") return eps > 0 ? corr::power_law_umf(powder, fluid, g, eps, kind.aspect_ratio) : 0;
+  const CorrelationInputs in = correlation_inputs(c);
+  if (name == "wen_yu") return corr::wen_yu_umf(in.powder, in.fluid, in.gravity);
+  if (name == "baeyens_geldart") return corr::baeyens_geldart_umf(in.powder, in.fluid, in.gravity);
+  if (name == "ergun") return eps > 0 ? corr::ergun_umf(in.powder, in.fluid, in.gravity, eps, in.sphericity) : 0;
+  if (name == "paper_eq11") return eps > 0 ? corr::power_law_umf(in.powder, in.fluid, in.gravity, eps, in.aspect_ratio) : 0;
   return -1;
 }
 
+// A case's text as a point's or the ramp's case.yaml, from the gas case's modified YAML.
+std::string case_text(const ExperimentPlan& plan, YAML::Node c, const std::string& suffix) {
+  c["name"] = (plan.gas_case.name.empty() ? std::string("point") : plan.gas_case.name) + "-" + suffix;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << c;
+  return std::string("# written by fluidize experiment from ") + plan.gas_case_path + "\n" + out.c_str() + "\n";
+}
+
 }  // namespace
+
+CorrelationInputs correlation_inputs(const CaseConfig& c) {
+  const ParticleKindConfig& kind = c.particles.front();
+  const Shape& s = c.derived.shapes.front();
+  return {{kind.diameter, kind.density},
+          {c.gas.density, c.gas.viscosity},
+          norm(c.gravity),
+          spheroid_sphericity(s.semi_axes.x, s.semi_axes.z),
+          kind.aspect_ratio};
+}
 
 ExperimentPlan read_experiment(const std::string& path) {
   YAML::Node top;
@@ -164,11 +179,7 @@ std::string ramp_case_text(const ExperimentPlan& plan) {
   c["gas"]["sweep"] = sweep;
   // The sweep ends the run; end_time only bounds it, with room for the rounding to gas steps.
   c["time"]["end_time"] = 2 * plan.ramp_hold * static_cast<double>(levels.size());
-  c["name"] = (plan.gas_case.name.empty() ? std::string("ramp") : plan.gas_case.name) + "-ramp";
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << c;
-  return std::string("# written by fluidize experiment from ") + plan.gas_case_path + "\n" + out.c_str() + "\n";
+  return case_text(plan, c, "ramp");
 }
 
 std::string point_name(double velocity) {
@@ -182,11 +193,7 @@ std::string point_case_text(const ExperimentPlan& plan, double velocity) {
   c["gas"]["superficial_velocity"] = velocity;
   // Held until steady by the experiment's own window, unless the gas case says otherwise.
   if (!c["gas"]["hold"]) c["gas"]["hold"]["steady_window"] = plan.steady_window;
-  c["name"] = (plan.gas_case.name.empty() ? std::string("point") : plan.gas_case.name) + "-" + point_name(velocity);
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << c;
-  return std::string("# written by fluidize experiment from ") + plan.gas_case_path + "\n" + out.c_str() + "\n";
+  return case_text(plan, c, point_name(velocity));
 }
 
 }  // namespace fluidize

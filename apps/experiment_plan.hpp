@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "fluid/fluidization_correlations.hpp"
 #include "io/case_config.hpp"
 
 namespace fluidize {
@@ -43,6 +44,17 @@ struct ExperimentPlan {
   CaseConfig packing;        // both cases, read and checked
   CaseConfig gas_case;
 };
+
+// What the correlations (fluid/fluidization_correlations.hpp) take of a case: its first particle
+// kind, its gas and gravity.
+struct CorrelationInputs {
+  correlations::Powder powder;
+  correlations::Fluid fluid;
+  double gravity = 0;       // |g| [m/s^2]
+  double sphericity = 1;    // for Ergun
+  double aspect_ratio = 1;  // for the paper's eq. 11
+};
+CorrelationInputs correlation_inputs(const CaseConfig& c);
 
 // Reads and checks the file and both cases: the gas case must have a gas section and fit the
 // packing (apps/packing_start.hpp), the packing none. Throws ExperimentFileError, or

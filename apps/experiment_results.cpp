@@ -10,8 +10,6 @@
 #include <stdexcept>
 
 #include "apps/gas_run_report.hpp"
-#include "fluid/fluidization_correlations.hpp"
-#include "fluid/sphericity.hpp"
 #include "io/file_write.hpp"
 #include "io/json_writer.hpp"
 
@@ -96,7 +94,7 @@ GasSeries read_gas_series(const std::string& path) {
 }
 
 PointResult statistics_of(const GasSeries& g, double velocity, const std::string& branch, const ExperimentPlan& plan) {
-  const SteadyCriterion criterion{plan.steady_window, 5, 2, 0};
+  const SteadyCriterion criterion{plan.steady_window};
   PointResult r;
   r.velocity = velocity;
   r.branch = branch;
@@ -105,8 +103,9 @@ PointResult statistics_of(const GasSeries& g, double velocity, const std::string
   // As summary.json reports them: over the weight, the gas force including the buoyancy.
   const double weight = bed_weight(plan.gas_case).weight;
   const double begin = r.pressure.begin;
-  r.floor_share = window_mean(g.t, g.floor_z, begin) / weight;
-  r.wall_share = (window_mean(g.t, g.wall_z, begin) - window_mean(g.t, g.floor_z, begin)) / weight;  // has the floor
+  const double floor = window_mean(g.t, g.floor_z, begin);
+  r.floor_share = floor / weight;
+  r.wall_share = (window_mean(g.t, g.wall_z, begin) - floor) / weight;  // wall_force_z includes the floor
   r.bed_height = window_mean(g.t, g.height, begin);
   r.bed_porosity = window_mean(g.t, g.porosity, begin);
   return r;
@@ -144,7 +143,7 @@ std::string write_results(const std::string& directory, const ExperimentPlan& pl
   for (const PointResult& p : points) {
     const SteadyWindow& s = p.pressure;
     csv << p.branch << ',' << number(p.velocity) << ',' << number(s.mean) << ',' << number(s.standard_deviation) << ','
-        << number(s.mean / w) << ',' << number(s.mean != 0 ? s.standard_deviation / std::abs(s.mean) : 0) << ','
+        << number(s.mean / w) << ',' << number(relative_fluctuation({p.velocity, s.mean, s.standard_deviation})) << ','
         << (s.steady ? 1 : 0) << ',' << number(s.begin) << ',' << number(s.end) << ',' << number(p.coordination.mean)
         << ',' << (p.coordination.steady ? 1 : 0) << ',' << number(p.floor_share) << ',' << number(p.wall_share)
         << ',' << number(p.bed_height) << ',' << number(p.bed_porosity) << '\n';
@@ -165,17 +164,17 @@ std::string write_results(const std::string& directory, const ExperimentPlan& pl
   const MinimumBubbling mb = minimum_bubbling(ramp ? rising : curve, plan.bubbling_threshold);
   const MinimumFluidization mf_rising = minimum_fluidization(rising, w, plan.weight_level);
   // The correlations for the first particle kind, at the porosity of the last fixed-bed point.
-  const ParticleKindConfig& kind = plan.gas_case.particles.front();
-  const Shape& shape = plan.gas_case.derived.shapes.front();
-  const corr::Powder powder{kind.diameter, kind.density};
-  const corr::Fluid fluid{plan.gas_case.gas.density, plan.gas_case.gas.viscosity};
-  const double g = norm(plan.gas_case.gravity);
+  const CorrelationInputs in = correlation_inputs(plan.gas_case);
   double eps_mf = points.empty() ? 0 : points.front().bed_porosity, eps_velocity = 0;
   for (const PointResult& p : points)
     if (mf.found && p.branch != "up" && p.velocity <= mf.bracket_low && p.velocity >= eps_velocity)
       eps_mf = p.bed_porosity, eps_velocity = p.velocity;
-  const double alpha = kind.aspect_ratio;
-  const double sphericity = spheroid_sphericity(shape.semi_axes.x, shape.semi_axes.z);
+  const double wen_yu = corr::wen_yu_umf(in.powder, in.fluid, in.gravity);
+  const double ergun = corr::ergun_umf(in.powder, in.fluid, in.gravity, eps_mf, in.sphericity);
+  const double baeyens_geldart = corr::baeyens_geldart_umf(in.powder, in.fluid, in.gravity);
+  const double eq11 = corr::power_law_umf(in.powder, in.fluid, in.gravity, eps_mf, in.aspect_ratio);
+  const double abrahamsen_geldart = corr::abrahamsen_geldart_umb(in.powder, in.fluid);
+  const std::string group = corr::geldart_group(in.powder, in.fluid, in.gravity);
 
   JsonObject umf;
   umf.set("found", mf.found).set("note", mf.note).set("velocity_m_s", mf.velocity);
@@ -188,16 +187,14 @@ std::string write_results(const std::string& directory, const ExperimentPlan& pl
   umb.set("bracket_m_s", std::vector<double>{mb.bracket_low, mb.bracket_high});
   umb.set("threshold", plan.bubbling_threshold);
   JsonObject c;
-  c.set("porosity_used", eps_mf).set("sphericity", sphericity);
-  c.set("wen_yu_umf_m_s", corr::wen_yu_umf(powder, fluid, g));
-  c.set("ergun_umf_m_s", corr::ergun_umf(powder, fluid, g, eps_mf, sphericity));
-  c.set("baeyens_geldart_umf_m_s", corr::baeyens_geldart_umf(powder, fluid, g));
-  c.set("paper_eq11_umf_m_s", corr::power_law_umf(powder, fluid, g, eps_mf, alpha));
-  c.set("abrahamsen_geldart_umb_m_s", corr::abrahamsen_geldart_umb(powder, fluid));
-  c.set("geldart_group", corr::geldart_group(powder, fluid, g));
+  c.set("porosity_used", eps_mf).set("sphericity", in.sphericity);
+  c.set("wen_yu_umf_m_s", wen_yu).set("ergun_umf_m_s", ergun).set("baeyens_geldart_umf_m_s", baeyens_geldart);
+  c.set("paper_eq11_umf_m_s", eq11).set("abrahamsen_geldart_umb_m_s", abrahamsen_geldart);
+  c.set("geldart_group", group);
   JsonObject out;
   out.set("experiment", plan.path).set("points", static_cast<int>(points.size()));
-  out.set("bed_buoyant_weight_per_area_Pa", w).set("aspect_ratio", alpha).set("diameter_m", kind.diameter);
+  out.set("bed_buoyant_weight_per_area_Pa", w).set("aspect_ratio", in.aspect_ratio);
+  out.set("diameter_m", in.powder.diameter);
   out.set("protocol", ramp ? "ramp (U_mf from the decreasing branch, U_mb from the increasing)" : "points");
   out.set("umf", umf).set("umb", umb);
   if (ramp)
@@ -216,12 +213,9 @@ std::string write_results(const std::string& directory, const ExperimentPlan& pl
                                 : "not found (" + mf.note + ")")
        << "\n";
   text << "U_mb: " << (mb.found ? number(mb.velocity) + " m/s" : "not found (" + mb.note + ")") << "\n";
-  text << "correlations at eps " << number(eps_mf) << ": Wen-Yu " << number(corr::wen_yu_umf(powder, fluid, g))
-       << ", Ergun " << number(corr::ergun_umf(powder, fluid, g, eps_mf, sphericity)) << ", Baeyens-Geldart "
-       << number(corr::baeyens_geldart_umf(powder, fluid, g)) << ", eq. 11 "
-       << number(corr::power_law_umf(powder, fluid, g, eps_mf, alpha)) << " m/s; Abrahamsen-Geldart U_mb "
-       << number(corr::abrahamsen_geldart_umb(powder, fluid)) << " m/s (group "
-       << corr::geldart_group(powder, fluid, g) << ")\n";
+  text << "correlations at eps " << number(eps_mf) << ": Wen-Yu " << number(wen_yu) << ", Ergun " << number(ergun)
+       << ", Baeyens-Geldart " << number(baeyens_geldart) << ", eq. 11 " << number(eq11)
+       << " m/s; Abrahamsen-Geldart U_mb " << number(abrahamsen_geldart) << " m/s (group " << group << ")\n";
   return text.str();
 }
 

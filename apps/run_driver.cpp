@@ -273,15 +273,15 @@ bool CaseRun::after_gas_step() {
 // run and switches the gas on in a coupled one (the seed's protocol). False when the run stops.
 bool CaseRun::check(bool gas_step) {
   diag_ = solver_.diagnostics();
+  const TimeseriesRow r = row();
   if (gas_step) {
     const CouplingMeasurement& m = coupler_->last();
     const double level = sweep_.active() ? sweep_.level_of_step(coupler_->gas().steps()) : 0;
-    const int n = solver_.particles().size();
     record_.samples.push_back({solver_.time(), level, m.pressure_drop_dynamic, m.bed_height, m.bed_porosity,
                                m.gas_force_z, diag_.floor_force_z, diag_.wall_force_z, diag_.momentum_z,
-                               n ? 2.0 * diag_.contacts / n : 0.0, diag_.kinetic_energy});
+                               r.mean_coordination, r.kinetic_energy});
   }
-  outputs_->write_row(row());
+  outputs_->write_row(r);
   const std::string failure = dem_guard_failure(diag_, solver_, pc_, config_);
   if (!failure.empty()) {
     stop_for_inspection(failure);

@@ -26,7 +26,7 @@ class SteadyHold {
       t.push_back(s.time), drop.push_back(s.pressure_drop), coordination.push_back(s.mean_coordination);
       energy.push_back(s.kinetic_energy);
     }
-    const SteadyCriterion c{window_, 5, 2, 0};
+    const SteadyCriterion c{window_};
     const SteadyWindow w = steady_window(t, drop, c);
     begin_ = w.begin;
     return w.steady && steady_window(t, coordination, c).steady && steady_window(t, energy, c).steady;

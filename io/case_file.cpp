@@ -933,7 +933,7 @@ DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
                 format_number(impact) + " m/s, above 1000 m/s");
   check_shapes_representable(source, c, d.shapes);
   d.time_step = time_step_bounds(d.shapes, c.material, impact);
-  if (!std::isfinite(impact) || !(std::isnormal(d.time_step.critical_time) && d.time_step.critical_time > 0))
+  if (!(std::isnormal(d.time_step.critical_time) && d.time_step.critical_time > 0))  // impact is finite here
     fail_at(source, "material.youngs_modulus",
             "with material.density, the particle sizes and gravity it gives a time-step bound of " +
                 format_number(d.time_step.critical_time) + " s (impact speed " + format_number(impact) +

@@ -22,7 +22,8 @@ class TimeseriesWriter {
   static TimeseriesWriter resume(std::string path, std::vector<std::string> columns, double time);
 
   // One row, each value with 17 significant digits (exact round trip), written out at once so a
-  // crash loses no finished row; a failed write throws std::runtime_error with the reason. Throws std::invalid_argument if the count differs from the columns.
+  // crash loses no finished row; a failed write throws std::runtime_error with the reason.
+  // Throws std::invalid_argument if the count differs from the columns.
   void write_row(const std::vector<double>& values);
 
   const std::string& path() const { return path_; }

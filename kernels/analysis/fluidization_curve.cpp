@@ -194,7 +194,7 @@ MinimumBubbling minimum_bubbling(std::vector<CurvePoint> points, double threshol
   double previous_u = 0, previous_f = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const CurvePoint& p = points[i];
-    const double f = p.pressure_drop != 0 ? p.pressure_drop_deviation / std::abs(p.pressure_drop) : 0;
+    const double f = relative_fluctuation(p);
     if (f >= threshold) {
       out.found = true;
       if (i == 0) {

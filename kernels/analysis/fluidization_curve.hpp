@@ -5,6 +5,7 @@
 // U_mb; and the fit of the power law U_mf = (rho_p - rho_g) g eps^a alpha^b d^c / (K (1 - eps) mu)
 // to an experiment's own U_mf values. Host code on exported series; the definitions are in
 // docs/experiments.md.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,11 @@ struct CurvePoint {
   double pressure_drop = 0;            // mean over the window [Pa]
   double pressure_drop_deviation = 0;  // standard deviation over the window [Pa]
 };
+
+// The normalised fluctuation of a point: the drop's standard deviation over its mean (0 for no drop).
+inline double relative_fluctuation(const CurvePoint& p) {
+  return p.pressure_drop != 0 ? p.pressure_drop_deviation / std::abs(p.pressure_drop) : 0;
+}
 
 // U_mf from the curve, the pressure drop normalised by the weight per area W the gas should
 // carry. The fit: the fixed-bed branch y = a U + b U^2 (b = 0 with fewer than three points) on the
