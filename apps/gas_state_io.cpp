@@ -29,7 +29,8 @@ void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseReco
                                            m.step.cg_relative_residual, double(m.step.cg_converged),
                                            m.step.continuity_residual, m.step.max_cfl,
                                            m.step.turbulence.max_viscosity_ratio,
-                                           double(m.step.turbulence.limited_cells), m.superficial_velocity};
+                                           double(m.step.turbulence.limited_cells), m.superficial_velocity,
+                                           m.bubble_fraction};
   std::vector<double>& samples = c.real_arrays["gas_samples"];  // GasSample::fields per gas step
   c.int_attributes["gas_sample_fields"] = GasSample::fields;
   for (const GasSample& g : record.samples)
@@ -59,7 +60,9 @@ bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& r
     s.turbulent_dissipation = checkpoint_entry(c.real_arrays, "gas_turbulent_dissipation");
   }
   const std::vector<double>& v = checkpoint_entry(c.real_arrays, "gas_last_measurement");
-  if (v.size() != 15) throw std::runtime_error("checkpoint: gas_last_measurement has the wrong length");
+  // 15 entries before the bubble fraction was measured.
+  if (v.size() != 15 && v.size() != 16)
+    throw std::runtime_error("checkpoint: gas_last_measurement has the wrong length");
   CouplingMeasurement& m = s.last;
   m.pressure_drop = v[0];
   m.pressure_drop_dynamic = v[1];
@@ -76,6 +79,7 @@ bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& r
   m.step.turbulence.max_viscosity_ratio = v[12];
   m.step.turbulence.limited_cells = static_cast<int>(v[13]);
   m.superficial_velocity = v[14];
+  m.bubble_fraction = v.size() > 15 ? v[15] : 0.0;
   const std::vector<double>& samples = checkpoint_entry(c.real_arrays, "gas_samples");
   const auto stored = c.int_attributes.find("gas_sample_fields");
   const std::size_t fields = stored == c.int_attributes.end() ? 9 : static_cast<std::size_t>(stored->second);

@@ -16,7 +16,7 @@ struct Column {
 
 #define FLUIDIZE_COLUMN(field, group) \
   Column { #field, [](const TimeseriesRow& r) { return r.field; }, Group::group }
-const std::array<Column, 31> columns = {
+const std::array<Column, 32> columns = {
     FLUIDIZE_COLUMN(time, dem),
     FLUIDIZE_COLUMN(step, dem),
     FLUIDIZE_COLUMN(kinetic_energy, dem),
@@ -42,6 +42,7 @@ const std::array<Column, 31> columns = {
     FLUIDIZE_COLUMN(drag_force_z, gas),
     FLUIDIZE_COLUMN(bed_height, gas),
     FLUIDIZE_COLUMN(bed_porosity, gas),
+    FLUIDIZE_COLUMN(bubble_fraction, gas),
     FLUIDIZE_COLUMN(continuity_residual, gas),
     FLUIDIZE_COLUMN(pressure_iterations, gas),
     FLUIDIZE_COLUMN(max_cfl, gas),
@@ -89,6 +90,7 @@ void set_gas_columns(TimeseriesRow& r, const CouplingMeasurement& m) {
   r.drag_force_z = m.drag_force_z;
   r.bed_height = m.bed_height;
   r.bed_porosity = m.bed_porosity;
+  r.bubble_fraction = m.bubble_fraction;
   r.continuity_residual = m.step.continuity_residual;
   r.pressure_iterations = m.step.cg_iterations;
   r.max_cfl = m.step.max_cfl;

@@ -18,7 +18,7 @@ struct TimeseriesRow {
   double floor_force_z = 0, wall_force_z = 0, momentum_z = 0;
   // With a gas section: the latest gas step's measurements (zeros before the gas starts).
   double gas_active = 0, superficial_velocity = 0, pressure_drop = 0, pressure_drop_dynamic = 0;
-  double gas_force_z = 0, drag_force_z = 0, bed_height = 0, bed_porosity = 0;
+  double gas_force_z = 0, drag_force_z = 0, bed_height = 0, bed_porosity = 0, bubble_fraction = 0;
   double continuity_residual = 0, pressure_iterations = 0, max_cfl = 0, momentum_imbalance = 0;
   // With gas.turbulence: k_epsilon.
   double max_turbulent_viscosity_ratio = 0, turbulence_limited_cells = 0;

@@ -1,5 +1,6 @@
 #include "coupling/cfd_dem_coupler.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -150,8 +151,27 @@ CouplingMeasurement CfdDemCoupler<ExecSpace>::measure() const {
   m.bed_height = volume > 0 ? 2 * moment / volume : 0.0;
   const double area = g.nx * g.h.x * g.ny * g.h.y;
   m.bed_porosity = m.bed_height > 0 ? 1 - volume / (area * m.bed_height) : 1.0;
+  m.bubble_fraction = bubble_fraction(m.bed_height, m.bed_porosity);
   m.step = last_.step;
   return m;
+}
+
+// The porosity field's bubble criterion (docs/experiments.md, U_mb): a cell is a bubble when its
+// solid fraction is below half the bed's mean, 1 - eps > (1 - eps_bed) / 2; counted over the
+// cells lying wholly below the bed height, so that the half-filled surface row is not one.
+template <class ExecSpace>
+double CfdDemCoupler<ExecSpace>::bubble_fraction(double bed_height, double bed_porosity) const {
+  const GasGrid g = gas_.grid();
+  const int rows = static_cast<int>(std::floor(bed_height / g.h.z));
+  const int cells = std::min(rows, g.nz) * g.nx * g.ny;
+  if (cells <= 0) return 0.0;
+  const double limit = 1 - 0.5 * (1 - bed_porosity);
+  const auto eps = gas_.porosity();
+  int bubbles = 0;
+  Kokkos::parallel_reduce(
+      "cfd_dem::bubble_cells", Kokkos::RangePolicy<ExecSpace>(0, cells),
+      KOKKOS_LAMBDA(const int c, int& count) { count += eps(c) > limit ? 1 : 0; }, bubbles);
+  return static_cast<double>(bubbles) / cells;
 }
 
 template <class ExecSpace>

@@ -28,6 +28,8 @@ struct CouplingMeasurement {
   double drag_force_z = 0;           // its drag part [N]
   double bed_height = 0;             // twice the mean particle height above the floor [m]
   double bed_porosity = 0;           // 1 - particle volume / (width thickness bed_height)
+  double bubble_fraction = 0;        // of the cells wholly below bed_height, those holding less than
+                                     //   half the bed's mean solid fraction (bubbles) [-]
   double momentum_imbalance = 0;     // |sum on particles + sum on gas| / |sum on particles| [-]
   int non_finite_gas_values = 0;     // NaN or infinite entries of the gas fields (eps, p, u, k, epsilon)
   GasStepReport step;
@@ -73,6 +75,7 @@ class CfdDemCoupler {
   // Public only because nvcc allows no device lambda in a private member function.
   void hand_force_to_dem();
   double sum_particle_volume() const;
+  double bubble_fraction(double bed_height, double bed_porosity) const;
 
  private:
   CouplingSettings settings_;

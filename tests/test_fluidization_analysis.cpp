@@ -95,6 +95,25 @@ TEST(MinimumBubbling, OnsetOfFluctuationInterpolated) {
   EXPECT_FALSE(fluidize::minimum_bubbling(points, 0.1).found);
 }
 
+TEST(ThresholdOnset, TakesTheOnsetThatHoldsNotALoneNoisyPoint) {
+  // A fixed-bed point at 0.004 m/s crosses the threshold by noise; the onset that holds is
+  // between 0.012 and 0.016 m/s, where the measure rises from 0.01 to 0.05.
+  const std::vector<fluidize::OnsetSample> s{
+      {0.016, 0.05}, {0.004, 0.03}, {0.008, 0.0}, {0.012, 0.01}, {0.020, 0.08}};
+  const auto b = fluidize::threshold_onset(s, 0.02);
+  ASSERT_TRUE(b.found);
+  EXPECT_NEAR(b.velocity, 0.012 + 0.004 * 0.25, 1e-15);
+  EXPECT_DOUBLE_EQ(b.bracket_low, 0.012);
+  EXPECT_DOUBLE_EQ(b.bracket_high, 0.016);
+  EXPECT_NE(b.note.find("lone point at 0.004"), std::string::npos) << b.note;
+  // The highest point below it: no onset; every point above it: the lowest, bracketed by itself.
+  EXPECT_FALSE(fluidize::threshold_onset(s, 0.09).found);
+  const auto all = fluidize::threshold_onset({{0.01, 0.5}, {0.02, 0.6}}, 0.1);
+  ASSERT_TRUE(all.found);
+  EXPECT_DOUBLE_EQ(all.velocity, 0.01);
+  EXPECT_FALSE(fluidize::threshold_onset({}, 0.1).found);
+}
+
 TEST(SteadyWindow, TransientIsNotSteadyItsTailIs) {
   // x = 1 + 0.5 exp(-t / 0.2) + noise 0.01, sampled every 1 ms.
   std::mt19937 rng(11);

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <sstream>
 #include <cmath>
 #include <limits>
 
@@ -188,30 +189,42 @@ MinimumFluidization minimum_fluidization(std::vector<CurvePoint> points, double 
   return out;
 }
 
-MinimumBubbling minimum_bubbling(std::vector<CurvePoint> points, double threshold) {
+MinimumBubbling threshold_onset(std::vector<OnsetSample> samples, double threshold) {
   MinimumBubbling out;
-  sort_by_velocity(points);
-  double previous_u = 0, previous_f = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const CurvePoint& p = points[i];
-    const double f = relative_fluctuation(p);
-    if (f >= threshold) {
-      out.found = true;
-      if (i == 0) {
-        out.velocity = out.bracket_low = out.bracket_high = p.velocity;
-        out.note = "the lowest point already fluctuates above the threshold";
-      } else {
-        out.velocity = previous_u + (threshold - previous_f) / (f - previous_f) * (p.velocity - previous_u);
-        out.bracket_low = previous_u;
-        out.bracket_high = p.velocity;
-      }
-      return out;
-    }
-    previous_u = p.velocity;
-    previous_f = f;
+  std::sort(samples.begin(), samples.end(),
+            [](const OnsetSample& a, const OnsetSample& b) { return a.velocity < b.velocity; });
+  if (samples.empty() || samples.back().value < threshold) {
+    out.note = samples.empty() ? "no points" : "the highest point is below the threshold";
+    return out;
   }
-  out.note = "no point fluctuates above the threshold";
+  std::size_t first = samples.size() - 1;  // the onset: every point from it on is at or above
+  while (first > 0 && samples[first - 1].value >= threshold) --first;
+  out.found = true;
+  const OnsetSample& above = samples[first];
+  if (first == 0) {
+    out.velocity = out.bracket_low = out.bracket_high = above.velocity;
+    out.note = "the lowest point is already above the threshold";
+    return out;
+  }
+  const OnsetSample& below = samples[first - 1];
+  out.velocity = below.velocity + (threshold - below.value) / (above.value - below.value) *
+                                      (above.velocity - below.velocity);
+  out.bracket_low = below.velocity;
+  out.bracket_high = above.velocity;
+  for (std::size_t i = 0; i + 1 < first; ++i)
+    if (samples[i].value >= threshold) {
+      std::ostringstream note;
+      note << "a lone point at " << samples[i].velocity << " m/s crosses the threshold below the onset";
+      out.note = note.str();
+      break;
+    }
   return out;
+}
+
+MinimumBubbling minimum_bubbling(std::vector<CurvePoint> points, double threshold) {
+  std::vector<OnsetSample> samples;
+  for (const CurvePoint& p : points) samples.push_back({p.velocity, relative_fluctuation(p)});
+  return threshold_onset(samples, threshold);
 }
 
 PowerLawFit fit_power_law_umf(const std::vector<UmfSample>& samples) {

@@ -73,9 +73,10 @@ struct MinimumFluidization {
 MinimumFluidization minimum_fluidization(std::vector<CurvePoint> points, double weight_per_area,
                                          double weight_level = 1.0);
 
-// U_mb at the onset of pressure-drop fluctuation: the lowest velocity where the normalised
-// fluctuation (standard deviation over mean of the drop) crosses `threshold`, interpolated
-// linearly between the bracketing points; absent when no point reaches it.
+// U_mb at an onset: the lowest velocity from which a per-point measure stays at or above
+// `threshold` at every higher point, interpolated linearly between the last point below and the
+// first above (a lone point crossing it lower down, noise in a fixed bed, is named in the note,
+// not taken); absent when the highest point is below it.
 struct MinimumBubbling {
   bool found = false;
   std::string note;
@@ -83,6 +84,15 @@ struct MinimumBubbling {
   double bracket_low = 0, bracket_high = 0;
 };
 
+struct OnsetSample {
+  double velocity = 0;  // [m/s]
+  double value = 0;     // the measure at that velocity
+};
+
+MinimumBubbling threshold_onset(std::vector<OnsetSample> samples, double threshold);
+
+// The seed's criterion: the onset of pressure-drop fluctuation, its standard deviation over its
+// mean (relative_fluctuation) crossing `threshold`.
 MinimumBubbling minimum_bubbling(std::vector<CurvePoint> points, double threshold);
 
 // One U_mf measurement for the power-law fit.
