@@ -1,9 +1,10 @@
-// fluidize experiment FILE -o DIR: pours the packing once (DIR/packing), runs every velocity from
-// it (DIR/points/u_*; or one ramp up and down, DIR/ramp), several at a time with --jobs, each as a
-// `fluidize run` of its own, and
-// rewrites DIR/results.csv and DIR/results.json after every finished point. Resumable: a finished
-// point (its .experiment-done marker) is never run again, an interrupted one continues from its
-// checkpoint. DIR/slurm.sh runs the same points as a job array.
+// fluidize experiment FILE -o DIR: pours each series' packing once (DIR/packing; with a grid
+// DIR/series/<name>/packing), runs every velocity from it (points/u_*; or one ramp up and down,
+// ramp/), several at a time with --jobs, each as a `fluidize run` of its own, and rewrites the
+// series' results.csv and results.json (and with a grid DIR/campaign.csv and campaign.json) after
+// every finished point. Resumable: a finished run (its .experiment-done marker) is never run
+// again, an interrupted one continues from its checkpoint. DIR/slurm.sh runs the same points as a
+// job array.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -22,6 +23,7 @@
 
 #include "apps/cli_errors.hpp"
 #include "apps/commands.hpp"
+#include "apps/experiment_campaign.hpp"
 #include "apps/experiment_plan.hpp"
 #include "apps/experiment_results.hpp"
 #include "apps/python_plot.hpp"
@@ -49,6 +51,8 @@ struct RunJob {
   std::string label;
   fs::path directory;
   std::vector<std::string> args;
+  int needs = -1;        // the queue index of the packing it starts from, -1 when poured already
+  bool packing = false;
 };
 
 RunJob run_job(const std::string& label, const fs::path& dir, const std::string& case_path, const std::string& from) {
@@ -86,66 +90,99 @@ pid_t spawn(const RunJob& job, int threads) {
   return error == 0 ? pid : -1;
 }
 
-std::string slurm_script(const ExperimentOptions& o, const ExperimentPlan& plan) {
+std::string slurm_script(const ExperimentOptions& o, std::size_t runs) {
   const std::string self = fs::canonical("/proc/self/exe").string();
   const std::string file = fs::absolute(o.file).string(), dir = fs::absolute(o.output_dir).string();
   return "#!/bin/bash\n"
-         "# The experiment's points as a Slurm job array, one point per task, after the packing:\n"
+         "# The experiment's points as a Slurm job array, one point per task, after the packings:\n"
          "#   pour=$(sbatch --parsable --wrap \"" + self + " experiment " + file + " -o " + dir +
          " --packing-only\")\n"
          "#   array=$(sbatch --parsable --dependency=afterok:$pour " + dir + "/slurm.sh)\n"
          "#   sbatch --dependency=afterany:$array --wrap \"" + self + " experiment " + file + " -o " + dir +
          " --collect\"\n"
          "#SBATCH --job-name=fluidize-experiment\n"
-         "#SBATCH --array=0-" + std::to_string((plan.ramp ? 1 : plan.velocities.size()) - 1) + "\n"
+         "#SBATCH --array=0-" + std::to_string(runs - 1) + "\n"
          "#SBATCH --cpus-per-task=2\n"
          "export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-2}\n"
          "exec " + self + " experiment " + file + " -o " + dir + " --point \"$SLURM_ARRAY_TASK_ID\"\n";
 }
 
+// A series' directories inside DIR.
+struct SeriesPaths {
+  fs::path root, packing, points, ramp;
+  std::string packing_case;  // the packing's case file
+};
+
+SeriesPaths series_paths(const fs::path& dir, const ExperimentPlan& plan) {
+  const fs::path root(series_directory(dir.string(), plan));
+  return {root, root / "packing", root / "points", root / "ramp",
+          plan.packing_text.empty() ? plan.packing_path : (root / "packing.yaml").string()};
+}
+
 }  // namespace
 
 int run_experiment(const ExperimentOptions& o) {
-  ExperimentPlan plan;
+  Experiment experiment;
   try {
-    plan = read_experiment(o.file);
+    experiment = read_experiment(o.file);
   } catch (const std::exception& e) {
     std::cerr << "fluidize experiment: " << e.what() << "\n";
     return exit_usage;
   }
-  const std::size_t runs = plan.ramp ? 1 : plan.velocities.size();  // a ramp is one run
+  // The runs of every series in order (a ramp is one run): --point K and the Slurm array index them.
+  std::size_t runs = 0;
+  for (const ExperimentPlan& plan : experiment.series) runs += plan.ramp ? 1 : plan.velocities.size();
   if (o.point >= static_cast<int>(runs)) {
     std::cerr << "fluidize experiment: --point " << o.point << ": the experiment has " << runs << " run(s) (0 to "
               << runs - 1 << ")\n";
     return exit_usage;
   }
-  const fs::path dir(o.output_dir), packing_dir = dir / "packing";
+  const fs::path dir(o.output_dir);
+  std::vector<SeriesPaths> paths;
   std::error_code ec;
-  fs::create_directories(dir / "points", ec);
-  if (ec) {
-    std::cerr << "fluidize experiment: cannot create '" << (dir / "points").string() << "': " << ec.message() << "\n";
-    return exit_usage;
+  for (const ExperimentPlan& plan : experiment.series) {
+    paths.push_back(series_paths(dir, plan));
+    fs::create_directories(paths.back().points, ec);
+    if (ec) {
+      std::cerr << "fluidize experiment: cannot create '" << paths.back().points.string() << "': " << ec.message()
+                << "\n";
+      return exit_usage;
+    }
   }
   const int jobs = std::max(1, o.jobs);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = std::getenv("OMP_NUM_THREADS") ? std::max(1, std::atoi(std::getenv("OMP_NUM_THREADS")))
                                                      : std::max(1, cores / jobs);
-  std::vector<PointResult> finished;
-  const fs::path ramp_dir = dir / "ramp";
+  // Every finished point's results, per series (the plots need to know which have any).
+  std::vector<std::size_t> finished(experiment.series.size(), 0);
   auto collect = [&]() {
-    finished.clear();
-    if (plan.ramp) {
-      if (is_done(ramp_dir)) finished = ramp_results((ramp_dir / "timeseries.csv").string(), plan);
-      return write_results(dir.string(), plan, finished);
+    std::string text;
+    std::vector<CampaignRow> rows;
+    for (std::size_t s = 0; s < experiment.series.size(); ++s) {
+      const ExperimentPlan& plan = experiment.series[s];
+      const SeriesPaths& p = paths[s];
+      std::vector<PointResult> points;
+      if (plan.ramp) {
+        if (is_done(p.ramp)) points = ramp_results((p.ramp / "timeseries.csv").string(), plan);
+      } else {
+        for (double u : plan.velocities) {
+          const fs::path run = p.points / point_name(u);
+          if (is_done(run)) points.push_back(point_result((run / "timeseries.csv").string(), u, plan));
+        }
+      }
+      finished[s] = points.size();
+      const SeriesResult r = write_results(p.root.string(), plan, points);
+      text += r.text();
+      if (experiment.grid) rows.push_back(packing_measurements(p.packing.string(), r));
     }
-    for (double u : plan.velocities) {
-      const fs::path p = dir / "points" / point_name(u);
-      if (is_done(p)) finished.push_back(point_result((p / "timeseries.csv").string(), u, plan));
-    }
-    return write_results(dir.string(), plan, finished);
+    if (experiment.grid) text += write_campaign(dir.string(), experiment, rows);
+    return text;
   };
   try {
-    write_file_atomically((dir / "slurm.sh").string(), slurm_script(o, plan));
+    write_file_atomically((dir / "slurm.sh").string(), slurm_script(o, runs));
+    for (std::size_t s = 0; s < experiment.series.size(); ++s)
+      if (!experiment.series[s].packing_text.empty())
+        write_file_atomically(paths[s].packing_case, experiment.series[s].packing_text);
     if (o.collect) {
       std::cout << collect();
       return exit_ok;
@@ -161,58 +198,86 @@ int run_experiment(const ExperimentOptions& o) {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
-  // The queue: the packing first (alone: every point needs it), then the points.
+  // The queue: per series its packing (unless poured), then the runs that start from it.
   std::vector<RunJob> queue;
-  fs::create_directories(packing_dir, ec);
-  if (!is_done(packing_dir)) queue.push_back(run_job("packing", packing_dir, plan.packing_path, ""));
-  const std::string packing = (packing_dir / "checkpoint.h5").string();
-  std::size_t points_total = 0, points_skipped = 0;
-  if (plan.ramp && !o.packing_only) {
-    ++points_total;
-    if (is_done(ramp_dir)) {
-      ++points_skipped;
-    } else {
-      fs::create_directories(ramp_dir, ec);
-      const std::string case_path = (ramp_dir / "case.yaml").string();
-      write_file_atomically(case_path, ramp_case_text(plan));
-      queue.push_back(run_job("ramp", ramp_dir, case_path, packing));
+  std::size_t points_total = 0, points_skipped = 0, run_index = 0;
+  for (std::size_t s = 0; s < experiment.series.size(); ++s) {
+    const ExperimentPlan& plan = experiment.series[s];
+    const SeriesPaths& p = paths[s];
+    const std::string prefix = plan.series.empty() ? "" : plan.series + "/";
+    std::vector<RunJob> series_runs;
+    auto add = [&](const std::string& label, const fs::path& run_dir, const std::string& text) {
+      ++points_total;
+      if (is_done(run_dir)) {
+        ++points_skipped;
+        return;
+      }
+      fs::create_directories(run_dir, ec);
+      const std::string case_path = (run_dir / "case.yaml").string();
+      write_file_atomically(case_path, text);
+      series_runs.push_back(run_job(prefix + label, run_dir, case_path, (p.packing / "checkpoint.h5").string()));
+    };
+    const std::size_t first_run = run_index;
+    run_index += plan.ramp ? 1 : plan.velocities.size();
+    if (!o.packing_only) {
+      if (plan.ramp) {
+        if (o.point < 0 || static_cast<std::size_t>(o.point) == first_run) add("ramp", p.ramp, ramp_case_text(plan));
+      } else {
+        for (std::size_t k = 0; k < plan.velocities.size(); ++k)
+          if (o.point < 0 || static_cast<std::size_t>(o.point) == first_run + k)
+            add(point_name(plan.velocities[k]), p.points / point_name(plan.velocities[k]),
+                point_case_text(plan, plan.velocities[k]));
+      }
+    }
+    if (series_runs.empty() && !o.packing_only) continue;  // nothing here needs the packing
+    int needs = -1;
+    fs::create_directories(p.packing, ec);
+    if (!is_done(p.packing)) {
+      RunJob pour = run_job(prefix + "packing", p.packing, p.packing_case, "");
+      pour.packing = true;
+      needs = static_cast<int>(queue.size());
+      queue.push_back(pour);
+    }
+    for (RunJob& job : series_runs) {
+      job.needs = needs;
+      queue.push_back(job);
     }
   }
-  for (std::size_t k = 0; k < plan.velocities.size() && !o.packing_only && !plan.ramp; ++k) {
-    if (o.point >= 0 && static_cast<int>(k) != o.point) continue;
-    ++points_total;
-    const fs::path p = dir / "points" / point_name(plan.velocities[k]);
-    if (is_done(p)) {
-      ++points_skipped;
-      continue;
-    }
-    fs::create_directories(p, ec);
-    const std::string case_path = (p / "case.yaml").string();
-    write_file_atomically(case_path, point_case_text(plan, plan.velocities[k]));
-    queue.push_back(run_job(point_name(plan.velocities[k]), p, case_path, packing));
-  }
-  std::cerr << "fluidize experiment: " << points_total << " point(s), " << points_skipped
-            << " done already; running " << queue.size() << " run(s), " << jobs << " at a time, " << threads
-            << " thread(s) each\n";
+  std::cerr << "fluidize experiment: " << experiment.series.size() << " series, " << points_total << " point(s), "
+            << points_skipped << " done already; running " << queue.size() << " run(s), " << jobs << " at a time, "
+            << threads << " thread(s) each\n";
 
   const auto start = std::chrono::steady_clock::now();
-  std::map<pid_t, RunJob> running;
+  std::map<pid_t, std::size_t> running;  // pid -> queue index
+  enum class State { waiting, started, done, failed };
+  std::vector<State> state(queue.size(), State::waiting);
   std::vector<std::string> failed;
-  std::size_t next = 0, completed = 0;
+  std::size_t completed = 0;
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  while (next < queue.size() || !running.empty()) {
-    const bool packing_running = !running.empty() && running.begin()->second.label == "packing";
-    const bool packing_pending = next < queue.size() && queue[next].label == "packing";
-    while (!experiment_stop && next < queue.size() && static_cast<int>(running.size()) < jobs && !packing_running &&
-           (!packing_pending || running.empty())) {
-      const pid_t pid = spawn(queue[next], threads);
-      if (pid < 0) {
-        failed.push_back(queue[next].label + " (could not start)");
-      } else {
-        running.emplace(pid, queue[next]);
+  auto left = [&] {
+    std::size_t n = 0;
+    for (State s : state) n += s == State::waiting ? 1 : 0;
+    return n;
+  };
+  while (true) {
+    // Start what may start, in queue order: a run once its packing is poured.
+    for (std::size_t j = 0; j < queue.size() && !experiment_stop && static_cast<int>(running.size()) < jobs; ++j) {
+      if (state[j] != State::waiting) continue;
+      const int need = queue[j].needs;
+      if (need >= 0 && state[need] == State::failed) {
+        state[j] = State::failed;
+        failed.push_back(queue[j].label + " (its packing failed)");
+        continue;
       }
-      ++next;
-      if (packing_pending) break;
+      if (need >= 0 && state[need] != State::done) continue;
+      const pid_t pid = spawn(queue[j], threads);
+      if (pid < 0) {
+        state[j] = State::failed;
+        failed.push_back(queue[j].label + " (could not start)");
+      } else {
+        state[j] = State::started;
+        running.emplace(pid, j);
+      }
     }
     if (running.empty()) break;
     int status = 0;
@@ -226,30 +291,30 @@ int run_experiment(const ExperimentOptions& o) {
     }
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const RunJob job = it->second;
+    const std::size_t j = it->second;
+    const RunJob& job = queue[j];
     running.erase(it);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     if (ok) {
       write_file_atomically((job.directory / done_marker).string(), "done\n");
+      state[j] = State::done;
       ++completed;
-      if (job.label != "packing") {
-        try {
-          collect();
-        } catch (const std::exception& e) {
-          std::cerr << "fluidize experiment: " << e.what() << "\n";
-        }
+      try {
+        collect();
+      } catch (const std::exception& e) {
+        std::cerr << "fluidize experiment: " << e.what() << "\n";
       }
-    } else if (!experiment_stop) {
-      failed.push_back(job.label + " (see " + (job.directory / "run.log").string() + ")");
-      if (job.label == "packing") next = queue.size();  // no point can run without it
+    } else {
+      state[j] = experiment_stop ? State::waiting : State::failed;
+      if (!experiment_stop) failed.push_back(job.label + " (see " + (job.directory / "run.log").string() + ")");
     }
-    const std::size_t left = queue.size() - next;
+    const std::size_t waiting = left();
     const double per_run = completed ? elapsed() / completed : 0;
     std::cerr << "fluidize experiment: " << job.label << (ok ? " done" : " stopped") << "; " << completed << " of "
-              << queue.size() << " run(s) done, " << running.size() << " running, " << left << " left, "
+              << queue.size() << " run(s) done, " << running.size() << " running, " << waiting << " left, "
               << static_cast<long long>(elapsed()) << " s";
-    if (completed && (left + running.size()) > 0)
-      std::cerr << ", ETA " << static_cast<long long>(per_run * (left + running.size()) / jobs) << " s";
+    if (completed && (waiting + running.size()) > 0)
+      std::cerr << ", ETA " << static_cast<long long>(per_run * (waiting + running.size()) / jobs) << " s";
     std::cerr << "\n";
   }
   ::signal(SIGINT, SIG_DFL);
@@ -269,9 +334,15 @@ int run_experiment(const ExperimentOptions& o) {
       std::cerr << "fluidize experiment: " << e.what() << "\n";
       return exit_failure;
     }
-    std::cout << "results in " << (dir / "results.csv").string() << " and " << (dir / "results.json").string()
-              << "\n";
-    if (!o.no_plot && !finished.empty() && !draw_plots("plot-experiment.py", dir.string())) return exit_failure;
+    const std::string where = experiment.grid ? (dir / "campaign.csv").string() + " and each series' results.csv"
+                                              : (dir / "results.csv").string() + " and " +
+                                                    (dir / "results.json").string();
+    std::cout << "results in " << where << "\n";
+    if (!o.no_plot) {
+      for (std::size_t s = 0; s < experiment.series.size(); ++s)
+        if (finished[s] > 0 && !draw_plots("plot-experiment.py", paths[s].root.string())) return exit_failure;
+      if (experiment.grid && !draw_plots("plot-campaign.py", dir.string())) return exit_failure;
+    }
   }
   return exit_ok;
 }

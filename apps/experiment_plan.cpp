@@ -82,35 +82,12 @@ CorrelationInputs correlation_inputs(const CaseConfig& c) {
           kind.aspect_ratio};
 }
 
-ExperimentPlan read_experiment(const std::string& path) {
-  YAML::Node top;
-  try {
-    top = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ExperimentFileError(path + ": cannot read the experiment file");
-  } catch (const YAML::Exception& e) {
-    throw ExperimentFileError(path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  if (!top.IsMap()) throw ExperimentFileError(path + ": an experiment file is a map of keys");
-  const std::set<std::string> known{"packing",       "gas_case",           "velocities",   "velocities_over_umf",
-                                    "umf_correlation", "umf_porosity",     "steady_window", "bubbling_threshold",
-                                    "weight_level", "protocol", "ramp_hold"};
-  for (const auto& item : top) {
-    const std::string key = item.first.as<std::string>();
-    if (!known.count(key))
-      fail(path, key, "unknown key (known: packing, gas_case, velocities or velocities_over_umf with umf_correlation "
-                      "and umf_porosity, steady_window, bubbling_threshold, weight_level, protocol, ramp_hold)");
-  }
-  ExperimentPlan plan;
-  plan.path = path;
-  plan.packing_path = case_path(path, top, "packing");
-  plan.gas_case_path = case_path(path, top, "gas_case");
-  plan.packing = load_case_file(plan.packing_path);
-  plan.gas_case = load_case_file(plan.gas_case_path);
-  const bool absolute = static_cast<bool>(top["velocities"]), relative = static_cast<bool>(top["velocities_over_umf"]);
-  if (absolute == relative)
-    fail(path, "velocities", "give either velocities [m/s] or velocities_over_umf (multiples of umf_correlation's)");
-  const std::string list = absolute ? "velocities" : "velocities_over_umf";
+namespace {
+
+// The velocities of a series: absolute, or multiples of its gas case's correlation U_mf.
+void read_velocities(const std::string& path, const YAML::Node& top, ExperimentPlan& plan) {
+  const bool relative = static_cast<bool>(top["velocities_over_umf"]);
+  const std::string list = relative ? "velocities_over_umf" : "velocities";
   double scale = 1;
   if (relative) {
     const YAML::Node c = top["umf_correlation"];
@@ -139,32 +116,95 @@ ExperimentPlan read_experiment(const std::string& path) {
     plan.velocities.push_back(u);
   }
   std::sort(plan.velocities.begin(), plan.velocities.end());
-  plan.steady_window = positive_number(path, top, "steady_window", 0, true);
-  plan.bubbling_threshold = positive_number(path, top, "bubbling_threshold", plan.bubbling_threshold, false);
-  plan.weight_level = positive_number(path, top, "weight_level", plan.weight_level, false);
-  if (const YAML::Node p = top["protocol"]) {
-    const std::string protocol = p.IsScalar() ? p.as<std::string>() : "";
-    if (protocol != "points" && protocol != "ramp")
-      fail(path, "protocol", "must be points (a run per velocity) or ramp (one run up and down), got '" + protocol + "'");
-    plan.ramp = protocol == "ramp";
-  }
-  if (plan.ramp) {
-    plan.ramp_hold = positive_number(path, top, "ramp_hold", 0, true);
-    if (plan.ramp_hold < 2 * plan.steady_window)
-      fail(path, "ramp_hold", "must be at least two steady windows (2 x steady_window)");
-    if (plan.velocities.size() < 2) fail(path, "velocities", "a ramp needs two velocities or more");
-  } else if (top["ramp_hold"]) {
-    fail(path, "ramp_hold", "only with protocol: ramp");
-  }
+}
 
+// The checks of a series' two cases against each other.
+void check_cases(const std::string& path, const ExperimentPlan& plan) {
+  const std::string in = plan.series.empty() ? "" : " (series " + plan.series + ")";
   if (plan.packing.gas.enabled) fail(path, "packing", plan.packing_path + " has a gas section; the pour is DEM only");
   if (!plan.gas_case.gas.enabled) fail(path, "gas_case", plan.gas_case_path + " has no gas section");
   if (!plan.gas_case.gas.sweep_velocities.empty())
     fail(path, "gas_case", plan.gas_case_path + " has a gas.sweep; each point holds one velocity");
   const std::string difference = packing_difference(plan.packing, plan.gas_case);
   if (!difference.empty())
-    fail(path, "gas_case", plan.gas_case_path + " does not fit the packing: it differs in " + difference);
-  return plan;
+    fail(path, "gas_case", plan.gas_case_path + in + " does not fit the packing: it differs in " + difference);
+  if (plan.ramp && plan.velocities.size() < 2) fail(path, "velocities", "a ramp needs two velocities or more");
+}
+
+}  // namespace
+
+Experiment read_experiment(const std::string& path) {
+  YAML::Node top;
+  try {
+    top = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ExperimentFileError(path + ": cannot read the experiment file");
+  } catch (const YAML::Exception& e) {
+    throw ExperimentFileError(path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!top.IsMap()) throw ExperimentFileError(path + ": an experiment file is a map of keys");
+  const std::set<std::string> known{"packing",       "gas_case",           "velocities",   "velocities_over_umf",
+                                    "umf_correlation", "umf_porosity",     "steady_window", "bubbling_threshold",
+                                    "bubble_fraction_threshold", "weight_level", "protocol", "ramp_hold", "grid"};
+  for (const auto& item : top) {
+    const std::string key = item.first.as<std::string>();
+    if (!known.count(key))
+      fail(path, key, "unknown key (known: packing, gas_case, velocities or velocities_over_umf with umf_correlation "
+                      "and umf_porosity, steady_window, bubbling_threshold, bubble_fraction_threshold, weight_level, "
+                      "protocol, ramp_hold, grid)");
+  }
+  ExperimentPlan common;
+  common.path = path;
+  common.packing_path = case_path(path, top, "packing");
+  common.gas_case_path = case_path(path, top, "gas_case");
+  common.packing = load_case_file(common.packing_path);
+  common.gas_case = load_case_file(common.gas_case_path);
+  if (static_cast<bool>(top["velocities"]) == static_cast<bool>(top["velocities_over_umf"]))
+    fail(path, "velocities", "give either velocities [m/s] or velocities_over_umf (multiples of umf_correlation's)");
+  common.steady_window = positive_number(path, top, "steady_window", 0, true);
+  common.bubbling_threshold = positive_number(path, top, "bubbling_threshold", common.bubbling_threshold, false);
+  common.bubble_fraction_threshold =
+      positive_number(path, top, "bubble_fraction_threshold", common.bubble_fraction_threshold, false);
+  common.weight_level = positive_number(path, top, "weight_level", common.weight_level, false);
+  if (const YAML::Node p = top["protocol"]) {
+    const std::string protocol = p.IsScalar() ? p.as<std::string>() : "";
+    if (protocol != "points" && protocol != "ramp")
+      fail(path, "protocol", "must be points (a run per velocity) or ramp (one run up and down), got '" + protocol + "'");
+    common.ramp = protocol == "ramp";
+  }
+  if (common.ramp) {
+    common.ramp_hold = positive_number(path, top, "ramp_hold", 0, true);
+    if (common.ramp_hold < 2 * common.steady_window)
+      fail(path, "ramp_hold", "must be at least two steady windows (2 x steady_window)");
+  } else if (top["ramp_hold"]) {
+    fail(path, "ramp_hold", "only with protocol: ramp");
+  }
+
+  Experiment experiment;
+  experiment.path = path;
+  std::vector<GridPoint> grid = read_grid(path, top["grid"]);
+  experiment.grid = !grid.empty();
+  if (grid.empty()) grid.emplace_back();
+  for (const GridPoint& point : grid) {
+    ExperimentPlan plan = common;
+    if (experiment.grid) {
+      plan.series = series_name(point);
+      plan.grid_point = point;
+      const std::string in = " (series " + plan.series + ")";
+      plan.packing_text = apply_grid_point(path, "packing", common.packing.source_text, point);
+      plan.packing = parse_case(plan.packing_text, plan.packing_path + in);
+      plan.gas_case = parse_case(apply_grid_point(path, "gas_case", common.gas_case.source_text, point),
+                                 plan.gas_case_path + in);
+    }
+    read_velocities(path, top, plan);
+    check_cases(path, plan);
+    experiment.series.push_back(std::move(plan));
+  }
+  return experiment;
+}
+
+std::string series_directory(const std::string& dir, const ExperimentPlan& plan) {
+  return plan.series.empty() ? dir : (fs::path(dir) / "series" / plan.series).string();
 }
 
 std::string ramp_case_text(const ExperimentPlan& plan) {

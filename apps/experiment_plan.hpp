@@ -1,7 +1,8 @@
 #pragma once
-// An experiment file: one packing, one gas case, the velocities to hold the gas at, and how the
-// points are judged. `fluidize experiment FILE -o DIR` pours the packing once and runs each
-// velocity from it (docs/experiments.md):
+// An experiment file: a packing, a gas case, the velocities to hold the gas at, how the points are
+// judged, and optionally a grid of aspect ratios, sizes and Hamaker constants, each combination a
+// series of its own (apps/experiment_grid.hpp). `fluidize experiment FILE -o DIR` pours each
+// series' packing once and runs each velocity from it (docs/experiments.md):
 //
 //   packing: packing.yaml      # the pour, a DEM-only case (paths relative to this file)
 //   gas_case: gas.yaml         # each point runs it --from the packing, at its velocity
@@ -11,13 +12,16 @@
 //   umf_porosity: 0.42                  #   the porosity ergun and paper_eq11 need
 //   steady_window: 0.05        # [s]: the pseudo-steady test and statistics (docs/experiments.md)
 //   bubbling_threshold: 0.02   # U_mb: std/mean of the pressure drop crossing it [-]
+//   bubble_fraction_threshold: 0.02  # U_mb by the porosity field: the bubble cells' share [-]
 //   weight_level: 1.0          # U_mf's plain definition: the drop reaching this share of the weight
 //   protocol: points           # points: a run per velocity; ramp: one run up the velocities and
 //   ramp_hold: 0.2             #   down again, each level held ramp_hold [s] (>= 2 steady windows)
+//   grid: {aspect_ratios: [0.5, 1, 2.5]}   # optional: series over alpha, d and A_H
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "apps/experiment_grid.hpp"
 #include "fluid/fluidization_correlations.hpp"
 #include "io/case_config.hpp"
 
@@ -29,15 +33,20 @@ class ExperimentFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One series: a packing and its velocity points (without a grid, the experiment's only one).
 struct ExperimentPlan {
   std::string path;          // the experiment file
+  std::string series;        // the grid point's name; empty without a grid
+  GridPoint grid_point;
   std::string packing_path;  // resolved against the file's directory
   std::string gas_case_path;
+  std::string packing_text;  // with a grid: the series' packing case, written into its directory
   std::vector<double> velocities;  // [m/s], ascending
   std::string umf_correlation;     // with velocities_over_umf: the correlation they multiply
   double umf_scale = 1;            //   and its U_mf [m/s]
   double steady_window = 0;
   double bubbling_threshold = 0.02;
+  double bubble_fraction_threshold = 0.02;  // U_mb by the porosity field: the bubble cells' share
   double weight_level = 1.0;
   bool ramp = false;         // protocol: ramp
   double ramp_hold = 0;      // [s] per level
@@ -56,10 +65,20 @@ struct CorrelationInputs {
 };
 CorrelationInputs correlation_inputs(const CaseConfig& c);
 
-// Reads and checks the file and both cases: the gas case must have a gas section and fit the
-// packing (apps/packing_start.hpp), the packing none. Throws ExperimentFileError, or
+struct Experiment {
+  std::string path;
+  bool grid = false;
+  std::vector<ExperimentPlan> series;  // one without a grid
+};
+
+// Reads and checks the file and both cases of every series: the gas case must have a gas section
+// and fit the packing (apps/packing_start.hpp), the packing none. Throws ExperimentFileError, or
 // CaseFileError for a bad case.
-ExperimentPlan read_experiment(const std::string& path);
+Experiment read_experiment(const std::string& path);
+
+// Where a series' packing, points and results lie inside DIR: DIR itself without a grid, else
+// DIR/series/<name>.
+std::string series_directory(const std::string& dir, const ExperimentPlan& plan);
 
 // The gas case's text with gas.superficial_velocity set to `velocity`, gas.hold.steady_window to
 // the experiment's window unless the case has a gas.hold (each point then ends once steady, at

@@ -53,6 +53,8 @@ double window_mean(const std::vector<double>& t, const std::vector<double>& x, d
   return n ? sum / n : 0;
 }
 
+}  // namespace
+
 std::string number(double v) {
   std::ostringstream os;
   os.imbue(std::locale::classic());
@@ -60,8 +62,6 @@ std::string number(double v) {
   os << v;
   return os.str();
 }
-
-}  // namespace
 
 double buoyant_weight_per_area(const CaseConfig& c) {
   return bed_weight(c).buoyant / (c.domain.width * c.domain.thickness);
@@ -71,11 +71,12 @@ namespace {
 
 // The rows with the gas on, the columns the results use.
 struct GasSeries {
-  std::vector<double> t, velocity, dp, coordination, floor_z, wall_z, height, porosity;
+  std::vector<double> t, velocity, dp, coordination, floor_z, wall_z, height, porosity, bubbles;
   void push(const GasSeries& from, std::size_t i) {
     t.push_back(from.t[i]), velocity.push_back(from.velocity[i]), dp.push_back(from.dp[i]);
     coordination.push_back(from.coordination[i]), floor_z.push_back(from.floor_z[i]);
     wall_z.push_back(from.wall_z[i]), height.push_back(from.height[i]), porosity.push_back(from.porosity[i]);
+    bubbles.push_back(from.bubbles[i]);
   }
 };
 
@@ -87,7 +88,11 @@ GasSeries read_gas_series(const std::string& path) {
       &column(columns, "pressure_drop_dynamic", path), &column(columns, "mean_coordination", path),
       &column(columns, "floor_force_z", path), &column(columns, "wall_force_z", path),
       &column(columns, "bed_height", path),    &column(columns, "bed_porosity", path)};
-  GasSeries all{*c[0], *c[1], *c[2], *c[3], *c[4], *c[5], *c[6], *c[7]}, gas;
+  // Runs older than the bubble fraction's column have none: NaN, "not measured".
+  const auto bubbles = columns.find("bubble_fraction");
+  GasSeries all{*c[0], *c[1], *c[2], *c[3], *c[4], *c[5], *c[6], *c[7],
+                bubbles != columns.end() ? bubbles->second : std::vector<double>(active.size(), std::nan(""))},
+      gas;
   for (std::size_t i = 0; i < active.size(); ++i)
     if (active[i] != 0) gas.push(all, i);
   return gas;
@@ -108,6 +113,7 @@ PointResult statistics_of(const GasSeries& g, double velocity, const std::string
   r.wall_share = (window_mean(g.t, g.wall_z, begin) - floor) / weight;  // wall_force_z includes the floor
   r.bed_height = window_mean(g.t, g.height, begin);
   r.bed_porosity = window_mean(g.t, g.porosity, begin);
+  r.bubble_fraction = window_mean(g.t, g.bubbles, begin);
   return r;
 }
 
@@ -132,91 +138,132 @@ std::vector<PointResult> ramp_results(const std::string& path, const ExperimentP
   return levels;
 }
 
-std::string write_results(const std::string& directory, const ExperimentPlan& plan,
-                          const std::vector<PointResult>& points) {
+SeriesResult summarize_series(const ExperimentPlan& plan, const std::vector<PointResult>& points) {
   namespace corr = correlations;
-  const double w = buoyant_weight_per_area(plan.gas_case);
+  SeriesResult r;
+  r.series = plan.series;
+  r.points = static_cast<int>(points.size());
+  r.weight_per_area = buoyant_weight_per_area(plan.gas_case);
+  r.inputs = correlation_inputs(plan.gas_case);
+  r.hamaker = plan.gas_case.material.hamaker_constant;
+  std::vector<CurvePoint> curve, rising, falling;
+  std::vector<OnsetSample> bubbles, rising_bubbles;
+  auto curve_point = [](const PointResult& p) {
+    return CurvePoint{p.velocity, p.pressure.mean, p.pressure.standard_deviation};
+  };
+  for (const PointResult& p : points) {
+    const bool measured = !std::isnan(p.bubble_fraction);
+    if (p.branch == "points") {
+      curve.push_back(curve_point(p));
+      if (measured) bubbles.push_back({p.velocity, p.bubble_fraction});
+    }
+    if (p.branch == "up") {
+      rising.push_back(curve_point(p));
+      if (measured) rising_bubbles.push_back({p.velocity, p.bubble_fraction});
+    }
+    if (p.branch == "down") falling.push_back(curve_point(p));
+  }
+  // A ramp: U_mf from the decreasing branch (the increasing one carries the packing's history),
+  // U_mb from the increasing one; the increasing branch's U_mf is reported beside.
+  if (!rising.empty()) falling.push_back(rising.back());  // the top level belongs to both branches
+  r.ramp = !rising.empty();
+  r.umf = minimum_fluidization(r.ramp ? falling : curve, r.weight_per_area, plan.weight_level);
+  r.umb = minimum_bubbling(r.ramp ? rising : curve, plan.bubbling_threshold);
+  r.umb_porosity = threshold_onset(r.ramp ? rising_bubbles : bubbles, plan.bubble_fraction_threshold);
+  if ((r.ramp ? rising_bubbles : bubbles).empty()) r.umb_porosity.note = "not measured (no bubble_fraction column)";
+  r.umf_rising = minimum_fluidization(rising, r.weight_per_area, plan.weight_level);
+  // The correlations for the first particle kind, at the porosity of the last fixed-bed point.
+  r.eps_mf = points.empty() ? 0 : points.front().bed_porosity;
+  double eps_velocity = 0;
+  for (const PointResult& p : points)
+    if (r.umf.found && p.branch != "up" && p.velocity <= r.umf.bracket_low && p.velocity >= eps_velocity)
+      r.eps_mf = p.bed_porosity, eps_velocity = p.velocity;
+  const CorrelationInputs& in = r.inputs;
+  r.wen_yu = corr::wen_yu_umf(in.powder, in.fluid, in.gravity);
+  r.ergun = corr::ergun_umf(in.powder, in.fluid, in.gravity, r.eps_mf, in.sphericity);
+  r.baeyens_geldart = corr::baeyens_geldart_umf(in.powder, in.fluid, in.gravity);
+  r.eq11 = corr::power_law_umf(in.powder, in.fluid, in.gravity, r.eps_mf, in.aspect_ratio);
+  r.abrahamsen_geldart = corr::abrahamsen_geldart_umb(in.powder, in.fluid);
+  r.group = corr::geldart_group(in.powder, in.fluid, in.gravity);
+  return r;
+}
+
+namespace {
+
+JsonObject bubbling_json(const MinimumBubbling& b, double threshold) {
+  JsonObject o;
+  o.set("found", b.found).set("note", b.note).set("velocity_m_s", b.velocity);
+  o.set("bracket_m_s", std::vector<double>{b.bracket_low, b.bracket_high}).set("threshold", threshold);
+  return o;
+}
+
+}  // namespace
+
+SeriesResult write_results(const std::string& directory, const ExperimentPlan& plan,
+                           const std::vector<PointResult>& points) {
+  const SeriesResult r = summarize_series(plan, points);
+  const double w = r.weight_per_area;
   std::ostringstream csv;
   csv << "branch,velocity_m_s,pressure_drop_Pa,pressure_drop_std_Pa,drop_over_weight,fluctuation,steady,window_begin_s,"
-         "window_end_s,coordination,coordination_steady,floor_share,side_wall_share,bed_height_m,bed_porosity\n";
-  std::vector<CurvePoint> curve;
+         "window_end_s,coordination,coordination_steady,floor_share,side_wall_share,bed_height_m,bed_porosity,"
+         "bubble_fraction\n";
   for (const PointResult& p : points) {
     const SteadyWindow& s = p.pressure;
     csv << p.branch << ',' << number(p.velocity) << ',' << number(s.mean) << ',' << number(s.standard_deviation) << ','
         << number(s.mean / w) << ',' << number(relative_fluctuation({p.velocity, s.mean, s.standard_deviation})) << ','
         << (s.steady ? 1 : 0) << ',' << number(s.begin) << ',' << number(s.end) << ',' << number(p.coordination.mean)
         << ',' << (p.coordination.steady ? 1 : 0) << ',' << number(p.floor_share) << ',' << number(p.wall_share)
-        << ',' << number(p.bed_height) << ',' << number(p.bed_porosity) << '\n';
-    if (p.branch == "points") curve.push_back({p.velocity, s.mean, s.standard_deviation});
+        << ',' << number(p.bed_height) << ',' << number(p.bed_porosity) << ',' << number(p.bubble_fraction) << '\n';
   }
-  // A ramp: U_mf from the decreasing branch (the increasing one carries the packing's history),
-  // U_mb from the increasing one; the increasing branch's U_mf is reported beside.
-  std::vector<CurvePoint> rising, falling;
-  for (const PointResult& p : points) {
-    if (p.branch == "up") rising.push_back({p.velocity, p.pressure.mean, p.pressure.standard_deviation});
-    if (p.branch == "down") falling.push_back({p.velocity, p.pressure.mean, p.pressure.standard_deviation});
-  }
-  if (!rising.empty()) falling.push_back(rising.back());  // the top level belongs to both branches
   write_file_atomically((std::filesystem::path(directory) / "results.csv").string(), csv.str());
 
-  const bool ramp = !rising.empty();
-  const MinimumFluidization mf = minimum_fluidization(ramp ? falling : curve, w, plan.weight_level);
-  const MinimumBubbling mb = minimum_bubbling(ramp ? rising : curve, plan.bubbling_threshold);
-  const MinimumFluidization mf_rising = minimum_fluidization(rising, w, plan.weight_level);
-  // The correlations for the first particle kind, at the porosity of the last fixed-bed point.
-  const CorrelationInputs in = correlation_inputs(plan.gas_case);
-  double eps_mf = points.empty() ? 0 : points.front().bed_porosity, eps_velocity = 0;
-  for (const PointResult& p : points)
-    if (mf.found && p.branch != "up" && p.velocity <= mf.bracket_low && p.velocity >= eps_velocity)
-      eps_mf = p.bed_porosity, eps_velocity = p.velocity;
-  const double wen_yu = corr::wen_yu_umf(in.powder, in.fluid, in.gravity);
-  const double ergun = corr::ergun_umf(in.powder, in.fluid, in.gravity, eps_mf, in.sphericity);
-  const double baeyens_geldart = corr::baeyens_geldart_umf(in.powder, in.fluid, in.gravity);
-  const double eq11 = corr::power_law_umf(in.powder, in.fluid, in.gravity, eps_mf, in.aspect_ratio);
-  const double abrahamsen_geldart = corr::abrahamsen_geldart_umb(in.powder, in.fluid);
-  const std::string group = corr::geldart_group(in.powder, in.fluid, in.gravity);
-
+  const MinimumFluidization& mf = r.umf;
+  const MinimumBubbling& mb = r.umb;
   JsonObject umf;
   umf.set("found", mf.found).set("note", mf.note).set("velocity_m_s", mf.velocity);
   umf.set("bracket_m_s", std::vector<double>{mf.bracket_low, mf.bracket_high}).set("plateau_over_weight", mf.plateau);
   umf.set("fixed_bed_linear_s_m", mf.fixed_bed_linear).set("fixed_bed_quadratic_s2_m2", mf.fixed_bed_quadratic);
   umf.set("weight_level", plan.weight_level).set("reaches_weight", mf.reaches_weight);
   umf.set("weight_velocity_m_s", mf.weight_velocity);
-  JsonObject umb;
-  umb.set("found", mb.found).set("note", mb.note).set("velocity_m_s", mb.velocity);
-  umb.set("bracket_m_s", std::vector<double>{mb.bracket_low, mb.bracket_high});
-  umb.set("threshold", plan.bubbling_threshold);
   JsonObject c;
-  c.set("porosity_used", eps_mf).set("sphericity", in.sphericity);
-  c.set("wen_yu_umf_m_s", wen_yu).set("ergun_umf_m_s", ergun).set("baeyens_geldart_umf_m_s", baeyens_geldart);
-  c.set("paper_eq11_umf_m_s", eq11).set("abrahamsen_geldart_umb_m_s", abrahamsen_geldart);
-  c.set("geldart_group", group);
+  c.set("porosity_used", r.eps_mf).set("sphericity", r.inputs.sphericity);
+  c.set("wen_yu_umf_m_s", r.wen_yu).set("ergun_umf_m_s", r.ergun).set("baeyens_geldart_umf_m_s", r.baeyens_geldart);
+  c.set("paper_eq11_umf_m_s", r.eq11).set("abrahamsen_geldart_umb_m_s", r.abrahamsen_geldart);
+  c.set("geldart_group", r.group);
   JsonObject out;
-  out.set("experiment", plan.path).set("points", static_cast<int>(points.size()));
-  out.set("bed_buoyant_weight_per_area_Pa", w).set("aspect_ratio", in.aspect_ratio);
-  out.set("diameter_m", in.powder.diameter);
-  out.set("protocol", ramp ? "ramp (U_mf from the decreasing branch, U_mb from the increasing)" : "points");
-  out.set("umf", umf).set("umb", umb);
-  if (ramp)
+  out.set("experiment", plan.path).set("series", plan.series).set("points", r.points);
+  out.set("bed_buoyant_weight_per_area_Pa", w).set("aspect_ratio", r.inputs.aspect_ratio);
+  out.set("diameter_m", r.inputs.powder.diameter).set("hamaker_J", r.hamaker);
+  out.set("protocol", r.ramp ? "ramp (U_mf from the decreasing branch, U_mb from the increasing)" : "points");
+  out.set("umf", umf).set("umb", bubbling_json(mb, plan.bubbling_threshold));
+  out.set("umb_porosity_field", bubbling_json(r.umb_porosity, plan.bubble_fraction_threshold));
+  if (r.ramp)
     out.set("umf_increasing_branch", JsonObject()
-                                         .set("found", mf_rising.found)
-                                         .set("velocity_m_s", mf_rising.velocity)
-                                         .set("plateau_over_weight", mf_rising.plateau));
-  out.set("fluidization_index", mf.found && mb.found ? mb.velocity / mf.velocity : 0.0);
+                                         .set("found", r.umf_rising.found)
+                                         .set("velocity_m_s", r.umf_rising.velocity)
+                                         .set("plateau_over_weight", r.umf_rising.plateau));
+  out.set("fluidization_index", r.index());
+  out.set("fluidization_index_porosity_field", r.index_porosity_field());
   out.set("correlations", c);
   write_file_atomically((std::filesystem::path(directory) / "results.json").string(), out.dump() + "\n");
+  return r;
+}
 
-  std::ostringstream text;
-  text << "points: " << points.size() << ", bed weight per area " << number(w) << " Pa\n";
-  text << "U_mf: " << (mf.found ? number(mf.velocity) + " m/s (between " + number(mf.bracket_low) + " and " +
-                                      number(mf.bracket_high) + ", plateau " + number(mf.plateau) + " of the weight)"
-                                : "not found (" + mf.note + ")")
-       << "\n";
-  text << "U_mb: " << (mb.found ? number(mb.velocity) + " m/s" : "not found (" + mb.note + ")") << "\n";
-  text << "correlations at eps " << number(eps_mf) << ": Wen-Yu " << number(wen_yu) << ", Ergun " << number(ergun)
-       << ", Baeyens-Geldart " << number(baeyens_geldart) << ", eq. 11 " << number(eq11)
-       << " m/s; Abrahamsen-Geldart U_mb " << number(abrahamsen_geldart) << " m/s (group " << group << ")\n";
-  return text.str();
+std::string SeriesResult::text() const {
+  std::ostringstream t;
+  if (!series.empty()) t << "series " << series << ": ";
+  t << "points: " << points << ", bed weight per area " << number(weight_per_area) << " Pa\n";
+  t << "U_mf: " << (umf.found ? number(umf.velocity) + " m/s (between " + number(umf.bracket_low) + " and " +
+                                    number(umf.bracket_high) + ", plateau " + number(umf.plateau) + " of the weight)"
+                              : "not found (" + umf.note + ")")
+    << "\n";
+  t << "U_mb: " << (umb.found ? number(umb.velocity) + " m/s" : "not found (" + umb.note + ")")
+    << "; by the porosity field "
+    << (umb_porosity.found ? number(umb_porosity.velocity) + " m/s" : "not found (" + umb_porosity.note + ")") << "\n";
+  t << "correlations at eps " << number(eps_mf) << ": Wen-Yu " << number(wen_yu) << ", Ergun " << number(ergun)
+    << ", Baeyens-Geldart " << number(baeyens_geldart) << ", eq. 11 " << number(eq11)
+    << " m/s; Abrahamsen-Geldart U_mb " << number(abrahamsen_geldart) << " m/s (group " << group << ")\n";
+  return t.str();
 }
 
 }  // namespace fluidize

@@ -19,7 +19,11 @@ struct PointResult {
   double wall_share = 0;      //   over the bed's weight, window means [-]
   double bed_height = 0;      // [m]
   double bed_porosity = 0;    // [-]
+  double bubble_fraction = 0; // the bubble cells' share (timeseries.csv), window mean; NaN: not measured
 };
+
+// A number as the tables write it: six significant digits, the C locale.
+std::string number(double v);
 
 // The bed's buoyant weight over the cross-section [Pa], which the gas carries once fluidized.
 double buoyant_weight_per_area(const CaseConfig& c);
@@ -31,8 +35,31 @@ PointResult point_result(const std::string& timeseries_path, double velocity, co
 // plan.velocities, then the decreasing one ("down").
 std::vector<PointResult> ramp_results(const std::string& timeseries_path, const ExperimentPlan& plan);
 
-// Writes results.csv and results.json into `directory` and returns the printed summary.
-std::string write_results(const std::string& directory, const ExperimentPlan& plan,
-                          const std::vector<PointResult>& points);
+// What a series' points give: U_mf, U_mb by both criteria, the correlations beside them.
+struct SeriesResult {
+  std::string series;     // the grid point's name, empty without a grid
+  int points = 0;
+  double weight_per_area = 0;  // the bed's buoyant weight over the cross-section [Pa]
+  double hamaker = 0;          // [J]
+  CorrelationInputs inputs;    // size, density, aspect ratio, sphericity, gas
+  bool ramp = false;
+  MinimumFluidization umf, umf_rising;  // a ramp's U_mf comes from its decreasing branch
+  MinimumBubbling umb;                  // the seed's: pressure-drop fluctuation
+  MinimumBubbling umb_porosity;         // the porosity field's bubbles
+  double eps_mf = 0;  // the bed's porosity at the last fixed-bed point, the correlations'
+  double wen_yu = 0, ergun = 0, baeyens_geldart = 0, eq11 = 0, abrahamsen_geldart = 0;  // [m/s]
+  std::string group;  // the Geldart group the correlations give
+  double index() const { return umf.found && umb.found ? umb.velocity / umf.velocity : 0.0; }
+  double index_porosity_field() const {
+    return umf.found && umb_porosity.found ? umb_porosity.velocity / umf.velocity : 0.0;
+  }
+  std::string text() const;  // the printed summary
+};
+
+SeriesResult summarize_series(const ExperimentPlan& plan, const std::vector<PointResult>& points);
+
+// Writes results.csv and results.json into `directory`.
+SeriesResult write_results(const std::string& directory, const ExperimentPlan& plan,
+                           const std::vector<PointResult>& points);
 
 }  // namespace fluidize

@@ -176,6 +176,7 @@ add_cli_script_test(cli_run_kill_and_restart_loop kill_and_restart_loop.sh $<TAR
 add_cli_script_test(cli_run_from_packing run_from_packing.sh $<TARGET_FILE:compare_checkpoints> ${_tiny})
 add_cli_script_test(cli_experiment_resume experiment_resume.sh $<TARGET_FILE:compare_checkpoints>
                     ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-experiment/experiment.yaml)
+add_cli_script_test(cli_experiment_grid experiment_grid.sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-experiment/grid.yaml)
 if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "openmp")
   add_cli_script_test(validation_coarse_experiment coarse_experiment_validation.sh
                       ${PROJECT_SOURCE_DIR}/examples/experiments/coarse-spheres/experiment.yaml)
