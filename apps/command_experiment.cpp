@@ -251,6 +251,10 @@ int run_experiment(const ExperimentOptions& o) {
   std::map<pid_t, std::size_t> running;  // pid -> queue index
   enum class State { waiting, started, done, failed };
   std::vector<State> state(queue.size(), State::waiting);
+  std::vector<std::size_t> start_order;
+  for (bool pours : {true, false})
+    for (std::size_t j = 0; j < queue.size(); ++j)
+      if (queue[j].packing == pours) start_order.push_back(j);
   std::vector<std::string> failed;
   std::size_t completed = 0;
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -260,8 +264,10 @@ int run_experiment(const ExperimentOptions& o) {
     return n;
   };
   while (true) {
-    // Start what may start, in queue order: a run once its packing is poured.
-    for (std::size_t j = 0; j < queue.size() && !experiment_stop && static_cast<int>(running.size()) < jobs; ++j) {
+    // Start what may start, in queue order, the pours first (each unblocks a series): a run once
+    // its packing is poured.
+    for (const std::size_t j : start_order) {
+      if (experiment_stop || static_cast<int>(running.size()) >= jobs) break;
       if (state[j] != State::waiting) continue;
       const int need = queue[j].needs;
       if (need >= 0 && state[need] == State::failed) {
