@@ -210,7 +210,9 @@ std::string series_directory(const std::string& dir, const ExperimentPlan& plan)
 std::string ramp_case_text(const ExperimentPlan& plan) {
   YAML::Node c = YAML::Load(plan.gas_case.source_text);
   c["gas"].remove("superficial_velocity");
-  c["gas"].remove("hold");
+  // Each level held until steady by the experiment's window (unless the gas case has a gas.hold),
+  // at most ramp_hold.
+  if (!c["gas"]["hold"]) c["gas"]["hold"]["steady_window"] = plan.steady_window;
   std::vector<double> levels(plan.velocities);
   levels.insert(levels.end(), plan.velocities.rbegin() + 1, plan.velocities.rend());
   YAML::Node sweep;

@@ -15,7 +15,8 @@
 //   bubble_fraction_threshold: 0.02  # U_mb by the porosity field: the bubble cells' share [-]
 //   weight_level: 1.0          # U_mf's plain definition: the drop reaching this share of the weight
 //   protocol: points           # points: a run per velocity; ramp: one run up the velocities and
-//   ramp_hold: 0.2             #   down again, each level held ramp_hold [s] (>= 2 steady windows)
+//   ramp_hold: 0.2             #   down again, each level held until steady, at most ramp_hold [s]
+//                              #   (>= 2 steady windows)
 //   grid: {aspect_ratios: [0.5, 1, 2.5]}   # optional: series over alpha, d and A_H
 #include <stdexcept>
 #include <string>
@@ -86,7 +87,8 @@ std::string series_directory(const std::string& dir, const ExperimentPlan& plan)
 std::string point_case_text(const ExperimentPlan& plan, double velocity);
 
 // The ramp's case: the gas case with a gas.sweep up the velocities and down again, each level
-// held ramp_hold, and an end_time the sweep ends before.
+// held until steady (gas.hold as for a point) and at most ramp_hold, and an end_time the sweep
+// ends before.
 std::string ramp_case_text(const ExperimentPlan& plan);
 
 // The point's directory name inside DIR/points: u_0.00400 (velocity in m/s).

@@ -31,6 +31,7 @@ void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseReco
                                            m.step.turbulence.max_viscosity_ratio,
                                            double(m.step.turbulence.limited_cells), m.superficial_velocity,
                                            m.bubble_fraction};
+  if (!record.sweep_ends.empty()) c.int_arrays["gas_sweep_ends"] = record.sweep_ends;
   std::vector<double>& samples = c.real_arrays["gas_samples"];  // GasSample::fields per gas step
   c.int_attributes["gas_sample_fields"] = GasSample::fields;
   for (const GasSample& g : record.samples)
@@ -80,6 +81,8 @@ bool read_gas_state(const Checkpoint& c, CouplingHostState& s, GasPhaseRecord& r
   m.step.turbulence.limited_cells = static_cast<int>(v[13]);
   m.superficial_velocity = v[14];
   m.bubble_fraction = v.size() > 15 ? v[15] : 0.0;
+  const auto ends = c.int_arrays.find("gas_sweep_ends");
+  record.sweep_ends = ends == c.int_arrays.end() ? std::vector<long long>{} : ends->second;
   const std::vector<double>& samples = checkpoint_entry(c.real_arrays, "gas_samples");
   const auto stored = c.int_attributes.find("gas_sample_fields");
   const std::size_t fields = stored == c.int_attributes.end() ? 9 : static_cast<std::size_t>(stored->second);

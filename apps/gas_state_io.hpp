@@ -31,6 +31,8 @@ struct GasPhaseRecord {
   long long start_step = 0;
   double start_time = 0;
   std::vector<GasSample> samples;    // every gas step since the start
+  std::vector<long long> sweep_ends; // a sweep held until steady: its levels' ends (GasSweep::ends)
+                                     //   as they stand; empty while none has ended early
 };
 
 void add_gas_state(Checkpoint& c, const CouplingHostState& s, const GasPhaseRecord& record);

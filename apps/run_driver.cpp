@@ -86,6 +86,7 @@ class CaseRun {
   TimeseriesRow row() const;
   void start_gas_now();
   bool after_gas_step();
+  void end_level_if_steady();
   bool check(bool gas_step);
   void stop_for_inspection(const std::string& what);
 
@@ -184,6 +185,12 @@ int CaseRun::start_or_resume() {
         if (read_gas_state(ck, gas_state, record_)) {
           validate_restart_state(gas_state);
           coupler_->restore(gas_state);
+          if (sweep_.active() && !record_.sweep_ends.empty()) {
+            if (record_.sweep_ends.size() != sweep_.ends.size())
+              throw std::runtime_error("gas_sweep_ends: " + std::to_string(record_.sweep_ends.size()) +
+                                       " levels, the case's sweep has " + std::to_string(sweep_.ends.size()));
+            sweep_.ends = record_.sweep_ends;
+          }
           if (sweep_.active())
             coupler_->set_superficial_velocity(sweep_.velocity_after(coupler_->gas().steps()));
         }
@@ -268,6 +275,24 @@ bool CaseRun::after_gas_step() {
   return true;
 }
 
+// A sweep held until steady (gas.sweep with gas.hold): the level that ran the last gas step ends
+// there once steady, and the next one starts (the ends go into the checkpoints).
+void CaseRun::end_level_if_steady() {
+  const long long done = coupler_->gas().steps();
+  const int level = sweep_.level_of_step(done);
+  if (!hold_.steady(record_, solver_.time(), level)) return;
+  sweep_.end_level_at(done);
+  record_.sweep_ends = sweep_.ends;
+  std::cerr << "fluidize: t = " << solver_.time() << " s: sweep level " << level + 1 << " steady over t = "
+            << hold_.window_begin() << " .. " << solver_.time() << " s";
+  if (!sweep_.finished(done)) {
+    coupler_->set_superficial_velocity(sweep_.velocity_after(done));
+    std::cerr << "; level " << level + 2 << " of " << sweep_.velocities.size() << ", U = "
+              << sweep_.velocity_after(done) << " m/s";
+  }
+  std::cerr << "\n";
+}
+
 // A check (every timeseries interval, at every gas step and at the end): the diagnostics, the
 // gas sample, the time-series row, the DEM guards, progress, and settling, which ends a DEM-only
 // run and switches the gas on in a coupled one (the seed's protocol). False when the run stops.
@@ -341,11 +366,12 @@ int CaseRun::loop() {
         status_ = stop_signal == SIGINT ? "interrupted_sigint" : "interrupted_sigterm";
         break;
       }
+      if (gas_step && sweep_.active() && hold_.active()) end_level_if_steady();
       if (gas_step && sweep_.finished(coupler_->gas().steps())) {
         status_ = "sweep_complete";
         break;
       }
-      if (gas_step && hold_.steady(record_, solver_.time())) {
+      if (gas_step && !sweep_.active() && hold_.steady(record_, solver_.time())) {
         std::cerr << "fluidize: steady over t = " << hold_.window_begin() << " .. " << solver_.time()
                   << " s (pressure drop, coordination number and kinetic energy; gas.hold)\n";
         status_ = "steady";

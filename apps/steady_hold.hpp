@@ -1,9 +1,10 @@
 #pragma once
-// The pseudo-steady hold of a coupled run (gas.hold, docs/experiments.md): the run ends once the
-// dynamic pressure drop, the mean coordination number and the kinetic energy are all steady
-// over two successive windows (kernels/analysis/fluidization_curve.hpp), after at least min_time
-// of gas. Tested at the gas steps that cross a multiple of a fifth of the window since the gas
-// started: a decision of the samples alone, so a restart stops at the same step.
+// The pseudo-steady hold of a coupled run (gas.hold, docs/experiments.md): the run (with a sweep,
+// the level) ends once the dynamic pressure drop, the mean coordination number and the kinetic
+// energy are all steady over two successive windows (kernels/analysis/fluidization_curve.hpp),
+// after at least min_time of gas (of the level). Tested at the gas steps that cross a multiple of
+// a fifth of the window since the gas (the level) started: a decision of the samples alone, so a
+// restart stops at the same step.
 #include <cmath>
 #include <vector>
 
@@ -17,12 +18,23 @@ class SteadyHold {
  public:
   explicit SteadyHold(const GasConfig& g) : window_(g.hold_steady_window), min_time_(g.hold_min_time) {}
 
-  bool steady(const GasPhaseRecord& r, double now) {
-    if (!(window_ > 0) || !r.active || r.samples.size() < 2 || now - r.start_time < min_time_) return false;
+  bool active() const { return window_ > 0; }
+
+  // Over every sample, or with level >= 0 over that sweep level's, which starts at the previous
+  // level's last sample.
+  bool steady(const GasPhaseRecord& r, double now, int level = -1) {
+    if (!(window_ > 0) || !r.active || r.samples.size() < 2) return false;
+    double start = r.start_time;
+    std::size_t first = 0;
+    if (level >= 0) {
+      while (first < r.samples.size() && r.samples[first].level < level) start = r.samples[first++].time;
+    }
+    if (now - start < min_time_ || r.samples.size() - first < 2) return false;
     const double quantum = window_ / 5, previous = r.samples[r.samples.size() - 2].time;
-    if (std::floor((now - r.start_time) / quantum) == std::floor((previous - r.start_time) / quantum)) return false;
+    if (std::floor((now - start) / quantum) == std::floor((previous - start) / quantum)) return false;
     std::vector<double> t, drop, coordination, energy;
-    for (const GasSample& s : r.samples) {
+    for (std::size_t k = first; k < r.samples.size(); ++k) {
+      const GasSample& s = r.samples[k];
       t.push_back(s.time), drop.push_back(s.pressure_drop), coordination.push_back(s.mean_coordination);
       energy.push_back(s.kinetic_energy);
     }

@@ -612,7 +612,12 @@ GasConfig read_gas(const Section& top) {
     const bool has_min = h.read("min_time", g.hold_min_time, non_negative());
     h.check_keys();
     if (!has_min || g.hold_min_time < 2 * g.hold_steady_window) g.hold_min_time = 2 * g.hold_steady_window;
-    if (!g.sweep_velocities.empty()) h.fail("steady_window", "holds one velocity until steady; a sweep holds its levels");
+    // With a sweep each level is held until steady, at most its hold_time.
+    for (double t : g.sweep_hold_times)
+      if (t < g.hold_min_time)
+        h.fail("min_time", "each sweep level is held at least min_time (" + format_number(g.hold_min_time) +
+                               " s, at least 2 x steady_window) and at most its gas.sweep.hold_time, here " +
+                               format_number(t) + " s");
   }
   s.read_choice("drag_law", g.drag_law, drag_laws);
   s.read_choice("start", g.start, gas_starts);

@@ -90,8 +90,15 @@ foreach(gas_case tiny-gas tiny-gas-k-epsilon tiny-gas-sweep)
     set_tests_properties(${_name}_run_identical_${mode} PROPERTIES PROCESSORS 2)
   endforeach()
 endforeach()
-# The pseudo-steady hold stops at the same step straight and across a restart at step 15,000.
+# The pseudo-steady hold stops at the same step straight and across a restart at step 15,000;
+# a sweep held until steady (its second level ends early, near step 9500) the same.
 foreach(mode threads restart)
+  add_test(NAME cli_gas_sweep_hold_run_identical_${mode}
+           COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize> -DCOMPARE=$<TARGET_FILE:compare_checkpoints>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-gas-sweep-hold.yaml
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_gas_sweep_hold_${mode} -DSTEPS=30000 -DMODE=${mode}
+                   -DEXPECT_STATUS=sweep_complete -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_compare.cmake")
+  set_tests_properties(cli_gas_sweep_hold_run_identical_${mode} PROPERTIES PROCESSORS 2)
   add_test(NAME cli_gas_hold_run_identical_${mode}
            COMMAND "${CMAKE_COMMAND}" -DFLUIDIZE=$<TARGET_FILE:fluidize> -DCOMPARE=$<TARGET_FILE:compare_checkpoints>
                    -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-gas-hold.yaml

@@ -598,9 +598,13 @@ TEST(CaseFile, GasHoldIsReadAndChecked) {
   EXPECT_ERROR(gas + "  hold:\n    steady_window: 0\n", "case.yaml: gas.hold.steady_window: must be positive, got 0");
   EXPECT_ERROR(gas + "  hold:\n    steady_window: 0.05\n    window: 1\n",
                "case.yaml: gas.hold.window: unknown key (known keys: steady_window, min_time)");
-  EXPECT_ERROR(kMinimal + "gas:\n  cells: [4, 1, 40]\n  sweep:\n    velocities: [0.1]\n    hold_time: 0.1\n"
-                          "  hold:\n    steady_window: 0.05\n",
-               "case.yaml: gas.hold.steady_window: holds one velocity until steady; a sweep holds its levels");
+  // With a sweep: each level held until steady, at least min_time and at most its hold_time.
+  const std::string sweep = kMinimal + "gas:\n  cells: [4, 1, 40]\n  sweep:\n    velocities: [0.1, 0.2]\n";
+  EXPECT_EQ(parse_case(sweep + "    hold_time: 0.1\n  hold:\n    steady_window: 0.05\n", "x").gas.hold_steady_window,
+            0.05);
+  EXPECT_ERROR(sweep + "    hold_time: [0.1, 0.08]\n  hold:\n    steady_window: 0.05\n",
+               "case.yaml: gas.hold.min_time: each sweep level is held at least min_time (0.1 s, at least 2 x "
+               "steady_window) and at most its gas.sweep.hold_time, here 0.08 s");
 }
 
 TEST(CaseFile, GasTurbulenceKeysAreReadAndChecked) {

@@ -30,4 +30,21 @@ TEST(GasSweep, LevelsFollowTheStepCount) {
   EXPECT_EQ(GasSweep({0.5}, {1e-5}, 1e-3).steps_of_level(0), 1);
 }
 
+TEST(GasSweep, ALevelEndedOnceSteadyMovesTheLaterOnes) {
+  // Levels of 10, 4 and 10 gas steps; the first ends steady at step 6: the second then runs
+  // steps 7-10 and the third 11-20, each its full hold.
+  GasSweep sweep({0.1, 0.2, 0.8}, {0.01, 0.004, 0.01}, 1e-3);
+  sweep.end_level_at(6);
+  EXPECT_EQ(sweep.ends, (std::vector<long long>{6, 10, 20}));
+  EXPECT_TRUE(sweep.level_boundary(6));
+  EXPECT_EQ(sweep.level_of_step(6), 0);
+  EXPECT_EQ(sweep.velocity_after(6), 0.2);
+  EXPECT_EQ(sweep.steps_of_level(1), 4);
+  // The last level ended early ends the sweep there.
+  sweep.end_level_at(15);
+  EXPECT_EQ(sweep.ends.back(), 15);
+  EXPECT_TRUE(sweep.finished(15));
+  EXPECT_FALSE(sweep.finished(14));
+}
+
 }  // namespace

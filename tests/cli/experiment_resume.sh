@@ -76,15 +76,17 @@ sed -i 's/umf_correlation: wen_yu/umf_correlation: wenyu/' "$relative"
 rc=0
 "$fluidize" experiment "$relative" -o "$work/d" >/dev/null 2>"$work/err" || rc=$?
 [[ $rc -eq 2 ]] && grep -q "umf_correlation: 'wenyu' is not one of" "$work/err" || fail "a bad correlation name: exit $rc"
-# The ramp protocol: one run up the velocities and down again from the packing, a row per level.
+# The ramp protocol: one run up the velocities and down again from the packing, a row per level,
+# each level held until steady (at most ramp_hold).
 ramp="$work/ramp.yaml"
-sed "s|^packing: .*|packing: $(dirname "$experiment")/packing.yaml|; s|^gas_case: .*|gas_case: $(dirname "$experiment")/gas.yaml|; s|^steady_window: .*|steady_window: 0.0015\nprotocol: ramp\nramp_hold: 0.003|" \
+sed "s|^packing: .*|packing: $(dirname "$experiment")/packing.yaml|; s|^gas_case: .*|gas_case: $(dirname "$experiment")/gas.yaml|; s|^steady_window: .*|steady_window: 0.0015\nprotocol: ramp\nramp_hold: 0.008|" \
   "$experiment" >"$ramp"
 "$fluidize" experiment "$ramp" -o "$work/e" --no-plot >/dev/null 2>"$work/err" || fail "the ramp experiment failed"
 [[ "$(cut -d, -f1,2 "$work/e/results.csv" | tail -n +2 | tr '\n' ' ')" == "up,0.2 up,0.4 up,0.8 down,0.4 down,0.2 " ]] ||
   fail "the ramp's levels are not up 0.2, 0.4, 0.8 and down 0.4, 0.2: $(cut -d, -f1,2 "$work/e/results.csv" | tr '\n' ' ')"
 grep -q '"protocol": "ramp' "$work/e/results.json" || fail "results.json does not name the ramp"
 grep -q '"started_from_packing"' "$work/e/ramp/summary.json" || fail "the ramp did not start from the packing"
+grep -q "steady over" "$work/e/ramp/run.log" || fail "no ramp level ended once steady"
 sed -i 's/^protocol: ramp/protocol: rampe/' "$ramp"
 rc=0
 "$fluidize" experiment "$ramp" -o "$work/e" >/dev/null 2>"$work/err" || rc=$?
