@@ -29,7 +29,8 @@ std::vector<UmfSample> fit_samples(const std::vector<CampaignRow>& rows) {
 }  // namespace
 
 CampaignRow packing_measurements(const std::string& packing_dir, const SeriesResult& result) {
-  CampaignRow row{result, std::nan(""), std::nan("")};
+  CampaignRow row{result, std::nan(""), std::nan(""),
+                  logged_wall_time((std::filesystem::path(packing_dir) / "run.log").string())};
   const std::filesystem::path summary = std::filesystem::path(packing_dir) / "summary.json";
   if (!std::filesystem::exists(summary)) return row;
   try {
@@ -51,7 +52,7 @@ std::string write_campaign(const std::string& directory, const Experiment& exper
   csv << "series,aspect_ratio,diameter_m,hamaker_J,packed_porosity,packed_coordination,points,umf_m_s,umf_low_m_s,"
          "umf_high_m_s,umf_plain_m_s,plateau_over_weight,umb_m_s,umb_low_m_s,umb_high_m_s,umb_porosity_field_m_s,"
          "fluidization_index,eps_mf,wen_yu_umf_m_s,ergun_umf_m_s,baeyens_geldart_umf_m_s,paper_eq11_umf_m_s,"
-         "abrahamsen_geldart_umb_m_s,geldart_group\n";
+         "abrahamsen_geldart_umb_m_s,geldart_group,packing_wall_time_s,points_wall_time_s\n";
   auto found = [](bool f, double v) { return f ? number(v) : std::string(); };  // empty: not found
   std::vector<JsonObject> series;
   for (const CampaignRow& row : rows) {
@@ -65,7 +66,8 @@ std::string write_campaign(const std::string& directory, const Experiment& exper
         << found(r.umb.found, r.umb.bracket_high) << ',' << found(r.umb_porosity.found, r.umb_porosity.velocity)
         << ',' << found(r.index() > 0, r.index()) << ',' << number(r.eps_mf) << ',' << number(r.wen_yu) << ','
         << number(r.ergun) << ',' << number(r.baeyens_geldart) << ',' << number(r.eq11) << ','
-        << number(r.abrahamsen_geldart) << ',' << r.group << '\n';
+        << number(r.abrahamsen_geldart) << ',' << r.group << ',' << number(row.packing_wall_time) << ','
+        << number(r.points_wall_time) << '\n';
     JsonObject s;
     s.set("series", r.series).set("aspect_ratio", r.inputs.aspect_ratio).set("diameter_m", r.inputs.powder.diameter);
     s.set("hamaker_J", r.hamaker).set("points", r.points);
@@ -75,6 +77,7 @@ std::string write_campaign(const std::string& directory, const Experiment& exper
     s.set("umb_found", r.umb.found).set("umb_m_s", r.umb.velocity);
     s.set("umb_porosity_field_found", r.umb_porosity.found).set("umb_porosity_field_m_s", r.umb_porosity.velocity);
     s.set("fluidization_index", r.index()).set("eps_mf", r.eps_mf);
+    s.set("packing_wall_time_s", row.packing_wall_time).set("points_wall_time_s", r.points_wall_time);
     series.push_back(s);
   }
   const std::filesystem::path dir(directory);

@@ -16,6 +16,7 @@ struct CampaignRow {
   SeriesResult result;
   double packed_porosity = 0;  // the packing's (its summary.json), NaN before it is poured
   double packed_coordination = 0;
+  double packing_wall_time = 0;  // the pour's logged wall seconds [s]
 };
 
 // The packing's porosity and coordination number from PACKING_DIR/summary.json; NaN when it is

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <yaml-cpp/yaml.h>
+
 #include "apps/gas_run_report.hpp"
 #include "io/file_write.hpp"
 #include "io/json_writer.hpp"
@@ -114,13 +116,34 @@ PointResult statistics_of(const GasSeries& g, double velocity, const std::string
   r.bed_height = window_mean(g.t, g.height, begin);
   r.bed_porosity = window_mean(g.t, g.porosity, begin);
   r.bubble_fraction = window_mean(g.t, g.bubbles, begin);
+  r.gas_time = g.t.empty() ? 0.0 : g.t.back() - g.t.front();
   return r;
 }
 
 }  // namespace
 
+double logged_wall_time(const std::string& run_log) {
+  std::ifstream in(run_log);
+  double total = 0;
+  const std::string after = " after ", wall = " s wall";
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t end = line.rfind(wall), begin = line.rfind(after, end);
+    if (line.rfind("fluidize: ", 0) != 0 || end == std::string::npos || begin == std::string::npos) continue;
+    total += std::strtod(line.c_str() + begin + after.size(), nullptr);
+  }
+  return total;
+}
+
 PointResult point_result(const std::string& path, double velocity, const ExperimentPlan& plan) {
-  return statistics_of(read_gas_series(path), velocity, "points", plan);
+  PointResult r = statistics_of(read_gas_series(path), velocity, "points", plan);
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  r.wall_time = logged_wall_time((dir / "run.log").string());
+  try {
+    r.status = YAML::LoadFile((dir / "summary.json").string())["status"].as<std::string>();  // JSON is YAML
+  } catch (const YAML::Exception&) {
+    r.status = "unknown";
+  }
+  return r;
 }
 
 std::vector<PointResult> ramp_results(const std::string& path, const ExperimentPlan& plan) {
@@ -133,6 +156,10 @@ std::vector<PointResult> ramp_results(const std::string& path, const ExperimentP
     GasSeries level;
     for (std::size_t i = begin; i < end; ++i) level.push(g, i);
     levels.push_back(statistics_of(level, g.velocity[begin], levels.size() < rising ? "up" : "down", plan));
+    levels.back().status = "ramp";  // one run: its cost is the ramp's, in the first level's row
+    levels.back().wall_time = levels.size() == 1 ? logged_wall_time(
+                                                       (std::filesystem::path(path).parent_path() / "run.log").string())
+                                                 : 0.0;
     begin = end;
   }
   return levels;
@@ -152,6 +179,7 @@ SeriesResult summarize_series(const ExperimentPlan& plan, const std::vector<Poin
     return CurvePoint{p.velocity, p.pressure.mean, p.pressure.standard_deviation};
   };
   for (const PointResult& p : points) {
+    r.points_wall_time += p.wall_time;
     const bool measured = !std::isnan(p.bubble_fraction);
     if (p.branch == "points") {
       curve.push_back(curve_point(p));
@@ -206,14 +234,15 @@ SeriesResult write_results(const std::string& directory, const ExperimentPlan& p
   std::ostringstream csv;
   csv << "branch,velocity_m_s,pressure_drop_Pa,pressure_drop_std_Pa,drop_over_weight,fluctuation,steady,window_begin_s,"
          "window_end_s,coordination,coordination_steady,floor_share,side_wall_share,bed_height_m,bed_porosity,"
-         "bubble_fraction\n";
+         "bubble_fraction,gas_time_s,status,wall_time_s\n";
   for (const PointResult& p : points) {
     const SteadyWindow& s = p.pressure;
     csv << p.branch << ',' << number(p.velocity) << ',' << number(s.mean) << ',' << number(s.standard_deviation) << ','
         << number(s.mean / w) << ',' << number(relative_fluctuation({p.velocity, s.mean, s.standard_deviation})) << ','
         << (s.steady ? 1 : 0) << ',' << number(s.begin) << ',' << number(s.end) << ',' << number(p.coordination.mean)
         << ',' << (p.coordination.steady ? 1 : 0) << ',' << number(p.floor_share) << ',' << number(p.wall_share)
-        << ',' << number(p.bed_height) << ',' << number(p.bed_porosity) << ',' << number(p.bubble_fraction) << '\n';
+        << ',' << number(p.bed_height) << ',' << number(p.bed_porosity) << ',' << number(p.bubble_fraction) << ','
+        << number(p.gas_time) << ',' << p.status << ',' << number(p.wall_time) << '\n';
   }
   write_file_atomically((std::filesystem::path(directory) / "results.csv").string(), csv.str());
 

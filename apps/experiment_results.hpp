@@ -20,7 +20,13 @@ struct PointResult {
   double bed_height = 0;      // [m]
   double bed_porosity = 0;    // [-]
   double bubble_fraction = 0; // the bubble cells' share (timeseries.csv), window mean; NaN: not measured
+  double gas_time = 0;        // how long the velocity was held [s]
+  std::string status;         // the run's end (summary.json): steady, end_time_reached, ...; a ramp's: "ramp"
+  double wall_time = 0;       // its cost: the wall seconds its runs logged, restarts summed [s]
 };
+
+// The wall seconds a run directory's run.log records, summed over its runs ("... after X s wall").
+double logged_wall_time(const std::string& run_log);
 
 // A number as the tables write it: six significant digits, the C locale.
 std::string number(double v);
@@ -49,6 +55,7 @@ struct SeriesResult {
   double eps_mf = 0;  // the bed's porosity at the last fixed-bed point, the correlations'
   double wen_yu = 0, ergun = 0, baeyens_geldart = 0, eq11 = 0, abrahamsen_geldart = 0;  // [m/s]
   std::string group;  // the Geldart group the correlations give
+  double points_wall_time = 0;  // the finished points' logged wall seconds, summed [s]
   double index() const { return umf.found && umb.found ? umb.velocity / umf.velocity : 0.0; }
   double index_porosity_field() const {
     return umf.found && umb_porosity.found ? umb_porosity.velocity / umf.velocity : 0.0;
