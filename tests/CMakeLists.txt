@@ -188,6 +188,9 @@ if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "openmp")
   add_cli_script_test(validation_coarse_experiment coarse_experiment_validation.sh
                       ${PROJECT_SOURCE_DIR}/examples/experiments/coarse-spheres/experiment.yaml)
   set_tests_properties(validation_coarse_experiment PROPERTIES PROCESSORS 2 TIMEOUT 1800 LABELS validation)
+  add_cli_script_test(acceptance_coarse_experiment coarse_experiment_validation.sh
+                      ${CMAKE_CURRENT_SOURCE_DIR}/cases/coarse-experiment-short.yaml)
+  set_tests_properties(acceptance_coarse_experiment PROPERTIES PROCESSORS 2 TIMEOUT 1200 LABELS acceptance)
 endif()
 set_tests_properties(cli_run_kill_and_restart_loop PROPERTIES PROCESSORS 2)
 add_test(NAME cli_run_overlap_guard COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
