@@ -8,25 +8,22 @@
 #include "core/backends.hpp"
 #include "core/kokkos_compat.hpp"
 #include "kernels/parallel/deterministic_sum.hpp"
+#include "kernels/parallel/host_arrays.hpp"
 
 namespace fluidize {
 
 namespace {
 
+// The gas fields and the particle-fluid force (n x 3, row-major whatever the layout) as the
+// checkpoint holds them.
 template <class View>
 std::vector<double> to_host(const View& v) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  return std::vector<double>(h.data(), h.data() + h.size());
+  return to_host_vector(v);
 }
 
 template <class View>
 void from_host(const View& v, const std::vector<double>& values, const char* name) {
-  if (values.size() != v.size())
-    throw std::runtime_error(std::string("checkpoint: gas array '") + name + "' has " + std::to_string(values.size()) +
-                             " values, the case needs " + std::to_string(v.size()));
-  auto h = Kokkos::create_mirror_view(v);
-  for (std::size_t k = 0; k < values.size(); ++k) h.data()[k] = values[k];
-  Kokkos::deep_copy(v, h);
+  from_host_vector(v, values, name);
 }
 
 // The entries of a field that are NaN or infinite (an integer sum: the same for any thread count).

@@ -6,57 +6,10 @@
 
 #include "core/backends.hpp"
 #include "kernels/dem_solver.hpp"
+#include "kernels/parallel/host_arrays.hpp"
 
 namespace fluidize {
 
-namespace {
-
-template <class View>
-std::vector<typename View::non_const_value_type> to_host_vector(const View& v) {
-  auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  std::size_t count = 1;
-  for (unsigned r = 0; r < View::rank; ++r) count *= host.extent(r);
-  std::vector<typename View::non_const_value_type> out(count);
-  // Row-major regardless of the device layout.
-  if constexpr (View::rank == 1) {
-    for (std::size_t i = 0; i < host.extent(0); ++i) out[i] = host(i);
-  } else if constexpr (View::rank == 2) {
-    const std::size_t m = host.extent(1);
-    for (std::size_t i = 0; i < host.extent(0); ++i)
-      for (std::size_t k = 0; k < m; ++k) out[i * m + k] = host(i, k);
-  } else {
-    const std::size_t m = host.extent(1), l = host.extent(2);
-    for (std::size_t i = 0; i < host.extent(0); ++i)
-      for (std::size_t k = 0; k < m; ++k)
-        for (std::size_t c = 0; c < l; ++c) out[(i * m + k) * l + c] = host(i, k, c);
-  }
-  return out;
-}
-
-template <class View, class T>
-void from_host_vector(const View& v, const std::vector<T>& data, const char* what) {
-  auto host = Kokkos::create_mirror_view(v);
-  std::size_t count = 1;
-  for (unsigned r = 0; r < View::rank; ++r) count *= host.extent(r);
-  if (data.size() != count)
-    throw std::runtime_error(std::string("restart: '") + what + "' has " + std::to_string(data.size()) +
-                             " values, expected " + std::to_string(count));
-  if constexpr (View::rank == 1) {
-    for (std::size_t i = 0; i < host.extent(0); ++i) host(i) = data[i];
-  } else if constexpr (View::rank == 2) {
-    const std::size_t m = host.extent(1);
-    for (std::size_t i = 0; i < host.extent(0); ++i)
-      for (std::size_t k = 0; k < m; ++k) host(i, k) = data[i * m + k];
-  } else {
-    const std::size_t m = host.extent(1), l = host.extent(2);
-    for (std::size_t i = 0; i < host.extent(0); ++i)
-      for (std::size_t k = 0; k < m; ++k)
-        for (std::size_t c = 0; c < l; ++c) host(i, k, c) = data[(i * m + k) * l + c];
-  }
-  Kokkos::deep_copy(v, host);
-}
-
-}  // namespace
 
 template <class ExecSpace>
 DemHostState DemSolver<ExecSpace>::export_state() const {
