@@ -12,7 +12,7 @@ namespace fluidize {
 namespace {
 
 [[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& reason) {
-  throw ExperimentFileError(file + ": " + key + ": " + reason);
+  experiment_file_error(file, key, reason);
 }
 
 std::vector<double> grid_values(const std::string& file, const YAML::Node& grid, const std::string& key,
@@ -105,8 +105,12 @@ std::string apply_grid_point(const std::string& file, const std::string& role, c
     scale_length(c["material"], "rolling_friction", s);
     for (const char* key : {"probe_height", "inlet_length_scale"}) scale_length(c["gas"], key, s);
   }
+  return case_yaml(c);
+}
+
+std::string case_yaml(const YAML::Node& c) {
   YAML::Emitter out;
-  out.SetDoublePrecision(17);
+  out.SetDoublePrecision(17);  // every double read back as written
   out << c;
   return out.c_str() + std::string("\n");
 }

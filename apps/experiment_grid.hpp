@@ -39,4 +39,7 @@ std::string series_name(const GridPoint& p);
 std::string apply_grid_point(const std::string& file, const std::string& role, const std::string& case_text,
                              const GridPoint& p);
 
+// A case file's text from its (modified) YAML, each number to 17 digits.
+std::string case_yaml(const YAML::Node& c);
+
 }  // namespace fluidize

@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& reason) {
-  throw ExperimentFileError(file + ": " + key + ": " + reason);
+  experiment_file_error(file, key, reason);
 }
 
 double positive_number(const std::string& file, const YAML::Node& top, const std::string& key, double fallback,
@@ -64,13 +64,14 @@ double correlation_umf(const CaseConfig& c, const std::string& name, double eps)
 // A case's text as a point's or the ramp's case.yaml, from the gas case's modified YAML.
 std::string case_text(const ExperimentPlan& plan, YAML::Node c, const std::string& suffix) {
   c["name"] = (plan.gas_case.name.empty() ? std::string("point") : plan.gas_case.name) + "-" + suffix;
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << c;
-  return std::string("# written by fluidize experiment from ") + plan.gas_case_path + "\n" + out.c_str() + "\n";
+  return std::string("# written by fluidize experiment from ") + plan.gas_case_path + "\n" + case_yaml(c);
 }
 
 }  // namespace
+
+void experiment_file_error(const std::string& file, const std::string& key, const std::string& reason) {
+  throw ExperimentFileError(file + ": " + key + ": " + reason);
+}
 
 CorrelationInputs correlation_inputs(const CaseConfig& c) {
   const ParticleKindConfig& kind = c.particles.front();
@@ -189,7 +190,6 @@ Experiment read_experiment(const std::string& path) {
     ExperimentPlan plan = common;
     if (experiment.grid) {
       plan.series = series_name(point);
-      plan.grid_point = point;
       const std::string in = " (series " + plan.series + ")";
       plan.packing_text = apply_grid_point(path, "packing", common.packing.source_text, point);
       plan.packing = parse_case(plan.packing_text, plan.packing_path + in);

@@ -34,11 +34,13 @@ class ExperimentFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Throws the ExperimentFileError "FILE: KEY: REASON".
+[[noreturn]] void experiment_file_error(const std::string& file, const std::string& key, const std::string& reason);
+
 // One series: a packing and its velocity points (without a grid, the experiment's only one).
 struct ExperimentPlan {
   std::string path;          // the experiment file
   std::string series;        // the grid point's name; empty without a grid
-  GridPoint grid_point;
   std::string packing_path;  // resolved against the file's directory
   std::string gas_case_path;
   std::string packing_text;  // with a grid: the series' packing case, written into its directory

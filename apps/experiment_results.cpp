@@ -156,12 +156,12 @@ std::vector<PointResult> ramp_results(const std::string& path, const ExperimentP
     GasSeries level;
     for (std::size_t i = begin; i < end; ++i) level.push(g, i);
     levels.push_back(statistics_of(level, g.velocity[begin], levels.size() < rising ? "up" : "down", plan));
-    levels.back().status = "ramp";  // one run: its cost is the ramp's, in the first level's row
-    levels.back().wall_time = levels.size() == 1 ? logged_wall_time(
-                                                       (std::filesystem::path(path).parent_path() / "run.log").string())
-                                                 : 0.0;
+    levels.back().status = "ramp";
     begin = end;
   }
+  // One run: its cost goes in the first level's row.
+  if (!levels.empty())
+    levels.front().wall_time = logged_wall_time((std::filesystem::path(path).parent_path() / "run.log").string());
   return levels;
 }
 

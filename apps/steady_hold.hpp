@@ -23,7 +23,7 @@ class SteadyHold {
   // Over every sample, or with level >= 0 over that sweep level's, which starts at the previous
   // level's last sample.
   bool steady(const GasPhaseRecord& r, double now, int level = -1) {
-    if (!(window_ > 0) || !r.active || r.samples.size() < 2) return false;
+    if (!active() || !r.active || r.samples.size() < 2) return false;
     double start = r.start_time;
     std::size_t first = 0;
     if (level >= 0) {

@@ -14,18 +14,6 @@ namespace fluidize {
 
 namespace {
 
-// The gas fields and the particle-fluid force (n x 3, row-major whatever the layout) as the
-// checkpoint holds them.
-template <class View>
-std::vector<double> to_host(const View& v) {
-  return to_host_vector(v);
-}
-
-template <class View>
-void from_host(const View& v, const std::vector<double>& values, const char* name) {
-  from_host_vector(v, values, name);
-}
-
 // The entries of a field that are NaN or infinite (an integer sum: the same for any thread count).
 template <class ExecSpace, class View>
 int count_non_finite(const View& v) {
@@ -171,42 +159,44 @@ double CfdDemCoupler<ExecSpace>::bubble_fraction(double bed_height, double bed_p
   return static_cast<double>(bubbles) / cells;
 }
 
+// The gas fields and the particle-fluid force (n x 3) row-major whatever the layout
+// (kernels/parallel/host_arrays.hpp).
 template <class ExecSpace>
 CouplingHostState CfdDemCoupler<ExecSpace>::export_state() const {
   CouplingHostState s;
   s.gas_steps = gas_.steps();
   s.gas_time = gas_.time();
-  s.porosity = to_host(gas_.porosity());
-  s.previous_porosity = to_host(gas_.previous_porosity());
-  s.pressure = to_host(gas_.pressure());
-  s.velocity_x = to_host(gas_.face_velocity(0));
-  s.velocity_y = to_host(gas_.face_velocity(1));
-  s.velocity_z = to_host(gas_.face_velocity(2));
+  s.porosity = to_host_vector(gas_.porosity());
+  s.previous_porosity = to_host_vector(gas_.previous_porosity());
+  s.pressure = to_host_vector(gas_.pressure());
+  s.velocity_x = to_host_vector(gas_.face_velocity(0));
+  s.velocity_y = to_host_vector(gas_.face_velocity(1));
+  s.velocity_z = to_host_vector(gas_.face_velocity(2));
   if (const auto* t = gas_.turbulence()) {
-    s.turbulent_kinetic_energy = to_host(t->kinetic_energy());
-    s.turbulent_dissipation = to_host(t->dissipation());
+    s.turbulent_kinetic_energy = to_host_vector(t->kinetic_energy());
+    s.turbulent_dissipation = to_host_vector(t->dissipation());
   }
-  s.external_force = to_host(dem_.external_force());
+  s.external_force = to_host_vector(dem_.external_force());
   s.last = last_;
   return s;
 }
 
 template <class ExecSpace>
 void CfdDemCoupler<ExecSpace>::restore(const CouplingHostState& s) {
-  from_host(gas_.porosity(), s.porosity, "gas_porosity");
-  from_host(gas_.previous_porosity(), s.previous_porosity, "gas_previous_porosity");
-  from_host(gas_.pressure(), s.pressure, "gas_pressure");
-  from_host(gas_.face_velocity(0), s.velocity_x, "gas_velocity_x");
-  from_host(gas_.face_velocity(1), s.velocity_y, "gas_velocity_y");
-  from_host(gas_.face_velocity(2), s.velocity_z, "gas_velocity_z");
-  from_host(dem_.external_force(), s.external_force, "particle_fluid_force");
+  from_host_vector(gas_.porosity(), s.porosity, "gas_porosity");
+  from_host_vector(gas_.previous_porosity(), s.previous_porosity, "gas_previous_porosity");
+  from_host_vector(gas_.pressure(), s.pressure, "gas_pressure");
+  from_host_vector(gas_.face_velocity(0), s.velocity_x, "gas_velocity_x");
+  from_host_vector(gas_.face_velocity(1), s.velocity_y, "gas_velocity_y");
+  from_host_vector(gas_.face_velocity(2), s.velocity_z, "gas_velocity_z");
+  from_host_vector(dem_.external_force(), s.external_force, "particle_fluid_force");
   if (auto* t = gas_.turbulence()) {
     if (s.turbulent_kinetic_energy.empty())
       throw std::runtime_error("checkpoint: the case has gas.turbulence: k_epsilon, but the checkpoint holds no k-epsilon "
                                "state (written by a laminar run)");
     typename GasSolver<ExecSpace>::CellView k("k", t->kinetic_energy().extent(0)), e("e", k.extent(0));
-    from_host(k, s.turbulent_kinetic_energy, "gas_turbulent_kinetic_energy");
-    from_host(e, s.turbulent_dissipation, "gas_turbulent_dissipation");
+    from_host_vector(k, s.turbulent_kinetic_energy, "gas_turbulent_kinetic_energy");
+    from_host_vector(e, s.turbulent_dissipation, "gas_turbulent_dissipation");
     t->set_state(k, e);
   }
   gas_.set_state(s.gas_time, s.gas_steps, true);
