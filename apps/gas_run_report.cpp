@@ -24,22 +24,19 @@ struct LevelAverage {
   int samples = 0;
 };
 
+bool in_level(const GasSample& g, int level) { return level < 0 || static_cast<int>(g.level) == level; }
+
 LevelAverage average_level(const std::vector<GasSample>& samples, int level) {
   LevelAverage a;
-  auto in_level = [&](const GasSample& g) { return level < 0 || static_cast<int>(g.level) == level; };
-  const GasSample* first = nullptr;
   const GasSample* last = nullptr;
   for (const GasSample& g : samples)
-    if (in_level(g)) {
-      if (!first) first = &g;
-      last = &g;
-    }
-  if (!first) return a;
-  a.time_from = 0.5 * (first->time + last->time);
+    if (in_level(g, level)) last = &g;
+  if (!last) return a;
+  a.time_from = averaging_window_start(samples, level);
   const GasSample* from = nullptr;
   double sum2 = 0;
   for (const GasSample& g : samples)
-    if (in_level(g) && g.time >= a.time_from) {
+    if (in_level(g, level) && g.time >= a.time_from) {
       if (!from) from = &g;
       a.pressure_drop += g.pressure_drop;
       sum2 += g.pressure_drop * g.pressure_drop;
@@ -76,6 +73,17 @@ void set_momentum_balance(JsonObject& o, const LevelAverage& a, double weight) {
 }
 
 }  // namespace
+
+double averaging_window_start(const std::vector<GasSample>& samples, int level) {
+  const GasSample* first = nullptr;
+  const GasSample* last = nullptr;
+  for (const GasSample& g : samples)
+    if (in_level(g, level)) {
+      if (!first) first = &g;
+      last = &g;
+    }
+  return first ? 0.5 * (first->time + last->time) : -1.0;
+}
 
 BedWeight bed_weight(const CaseConfig& c) {
   BedWeight w;

@@ -24,6 +24,10 @@ struct BedWeight {
 };
 BedWeight bed_weight(const CaseConfig& c);
 
+// Where the averages of a level (level < 0: all samples) start: half-way through its samples.
+// -1 when the level has none.
+double averaging_window_start(const std::vector<GasSample>& samples, int level);
+
 // Ergun's pressure drop [Pa] across a fixed bed of height H [m] and porosity eps of particles of
 // diameter d [m] (the sphere-equivalent diameter times the sphericity) at superficial velocity U.
 double ergun_pressure_drop(double U, double eps, double H, double d, double density, double viscosity);

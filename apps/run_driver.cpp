@@ -20,6 +20,8 @@
 #include "apps/run_guards.hpp"
 #include "apps/run_outputs.hpp"
 #include "apps/run_summary.hpp"
+#include "apps/bed_structure.hpp"
+#include "apps/gas_run_report.hpp"
 #include "apps/settle_criterion.hpp"
 #include "apps/steady_hold.hpp"
 #include "coupling/coupled_step.hpp"
@@ -245,6 +247,7 @@ int CaseRun::start_or_resume() {
 TimeseriesRow CaseRun::row() const {
   TimeseriesRow r = dem_row(diag_, solver_.time(), solver_.step_count(), solver_.particles().size(),
                             solver_.list_builds(), settle_.energy_per_weight(diag_));
+  set_structure_columns(r, measure_structure(solver_));
   if (coupler_ && record_.active) set_gas_columns(r, coupler_->last());
   return r;
 }
@@ -402,7 +405,16 @@ int CaseRun::finish() {
                            gas(), record_, sweep_};
   const RunEnd end{status_, exit_status_ != 0, wall_, solver_.step_count() - first_step_};
   try {
-    write_file_atomically((outputs_->directory() / "summary.json").string(), run_summary(in, end).dump() + "\n");
+    JsonObject summary = run_summary(in, end);
+    // The structure over the window the gas averages use (the last level's second half), or at
+    // the end of a DEM-only run.
+    double from = solver_.time();
+    if (record_.active && !record_.samples.empty()) {
+      const double start = averaging_window_start(record_.samples, static_cast<int>(record_.samples.back().level));
+      if (start >= 0) from = start;
+    }
+    summary.set("structure", structure_summary(outputs_->directory(), from));
+    write_file_atomically((outputs_->directory() / "summary.json").string(), summary.dump() + "\n");
   } catch (const std::exception& e) {
     std::cerr << "fluidize: summary.json: " << e.what() << "\n";
     return cli::exit_failure;

@@ -1,5 +1,6 @@
 #include "apps/run_outputs.hpp"
 
+#include "apps/bed_structure.hpp"
 #include "apps/dem_checkpoint.hpp"
 #include "core/runtime_info.hpp"
 
@@ -27,6 +28,7 @@ void RunOutputs::write_row(const TimeseriesRow& row) { series_->write_row(layout
 
 void RunOutputs::write_snapshot(const Solver& solver, const Coupler* gas) {
   ParticleSnapshot snap = make_snapshot(solver.export_state(), shapes_, host_coordination(solver));
+  add_structure_fields(snap, solver, gas);
   if (gas) snap.gas = gas_snapshot(*gas);
   snapshots_->write(snap);
 }

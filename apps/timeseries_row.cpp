@@ -6,7 +6,7 @@ namespace fluidize {
 
 namespace {
 
-enum class Group { dem, gas, turbulence };
+enum class Group { dem, gas, turbulence, structure };
 
 struct Column {
   const char* name;
@@ -16,7 +16,7 @@ struct Column {
 
 #define FLUIDIZE_COLUMN(field, group) \
   Column { #field, [](const TimeseriesRow& r) { return r.field; }, Group::group }
-const std::array<Column, 32> columns = {
+const std::array<Column, 41> columns = {
     FLUIDIZE_COLUMN(time, dem),
     FLUIDIZE_COLUMN(step, dem),
     FLUIDIZE_COLUMN(kinetic_energy, dem),
@@ -49,11 +49,20 @@ const std::array<Column, 32> columns = {
     FLUIDIZE_COLUMN(momentum_imbalance, gas),
     FLUIDIZE_COLUMN(max_turbulent_viscosity_ratio, turbulence),
     FLUIDIZE_COLUMN(turbulence_limited_cells, turbulence),
+    FLUIDIZE_COLUMN(contact_clusters, structure),
+    FLUIDIZE_COLUMN(contact_cluster_mean_size, structure),
+    FLUIDIZE_COLUMN(contact_cluster_max_size, structure),
+    FLUIDIZE_COLUMN(contact_clustered_fraction, structure),
+    FLUIDIZE_COLUMN(bond_clusters, structure),
+    FLUIDIZE_COLUMN(bond_cluster_mean_size, structure),
+    FLUIDIZE_COLUMN(bond_cluster_max_size, structure),
+    FLUIDIZE_COLUMN(bond_clustered_fraction, structure),
+    FLUIDIZE_COLUMN(cohesion_only_particles, structure),
 };
 #undef FLUIDIZE_COLUMN
 
 bool written(Group g, bool gas, bool turbulent) {
-  return g == Group::dem || (gas && g == Group::gas) || (gas && turbulent && g == Group::turbulence);
+  return g == Group::dem || g == Group::structure || (gas && g == Group::gas) || (gas && turbulent && g == Group::turbulence);
 }
 
 }  // namespace
@@ -79,6 +88,18 @@ TimeseriesRow dem_row(const DemDiagnostics& d, double time, long long step, int 
   r.wall_force_z = d.wall_force_z;
   r.momentum_z = d.momentum_z;
   return r;
+}
+
+void set_structure_columns(TimeseriesRow& r, const StructureCounts& s) {
+  r.contact_clusters = s.contact.clusters;
+  r.contact_cluster_mean_size = s.contact.mean_size();
+  r.contact_cluster_max_size = s.contact.largest;
+  r.contact_clustered_fraction = s.contact.clustered_fraction();
+  r.bond_clusters = s.bond.clusters;
+  r.bond_cluster_mean_size = s.bond.mean_size();
+  r.bond_cluster_max_size = s.bond.largest;
+  r.bond_clustered_fraction = s.bond.clustered_fraction();
+  r.cohesion_only_particles = s.cohesion_only;
 }
 
 void set_gas_columns(TimeseriesRow& r, const CouplingMeasurement& m) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/bed_structure.hpp"
 #include "coupling/cfd_dem_coupler.hpp"
 #include "kernels/dem_solver.hpp"
 
@@ -22,16 +23,24 @@ struct TimeseriesRow {
   double continuity_residual = 0, pressure_iterations = 0, max_cfl = 0, momentum_imbalance = 0;
   // With gas.turbulence: k_epsilon.
   double max_turbulent_viscosity_ratio = 0, turbulence_limited_cells = 0;
+  // Every run: clusters (two or more particles) by contact and by bond (touching or within the
+  // van der Waals range), and the particles touching nobody held by cohesion alone.
+  double contact_clusters = 0, contact_cluster_mean_size = 0, contact_cluster_max_size = 0,
+         contact_clustered_fraction = 0;
+  double bond_clusters = 0, bond_cluster_mean_size = 0, bond_cluster_max_size = 0, bond_clustered_fraction = 0;
+  double cohesion_only_particles = 0;
 };
 
 // The DEM part of a row; the kinetic energy per sum of m g d_p is the settle criterion's.
 TimeseriesRow dem_row(const DemDiagnostics& d, double time, long long step, int particles, int list_builds,
                       double kinetic_energy_per_weight);
+// The structure part of a row.
+void set_structure_columns(TimeseriesRow& row, const StructureCounts& s);
 // The gas part of a row: the measurements of the last gas step.
 void set_gas_columns(TimeseriesRow& row, const CouplingMeasurement& m);
 
 // Which columns a run writes: the DEM's, then with gas the gas step's, then with k-epsilon the
-// turbulence's.
+// turbulence's, then the structure's.
 class TimeseriesLayout {
  public:
   TimeseriesLayout(bool gas, bool turbulent) : gas_(gas), turbulent_(turbulent) {}

@@ -62,6 +62,9 @@ void CfdDemCoupler<ExecSpace>::couple() {
   coupling_.exchange_coefficients(particles, gas_);
   const GasStepReport report = gas_.step(coupling_.porosity(), coupling_.solid_fraction(), coupling_.drag_coefficient(), coupling_.drag_source());
   coupling_.particle_forces(particles, gas_, force_);
+  if (force_ids_.extent(0) != particles.id.extent(0))
+    force_ids_ = Kokkos::View<long long*, typename ExecSpace::memory_space>("cfd_dem.force_ids", particles.id.extent(0));
+  Kokkos::deep_copy(force_ids_, particles.id);
   hand_force_to_dem();
   Kokkos::fence();
   gas_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -190,6 +193,7 @@ void CfdDemCoupler<ExecSpace>::restore(const CouplingHostState& s) {
   from_host_vector(gas_.face_velocity(1), s.velocity_y, "gas_velocity_y");
   from_host_vector(gas_.face_velocity(2), s.velocity_z, "gas_velocity_z");
   from_host_vector(dem_.external_force(), s.external_force, "particle_fluid_force");
+  force_ids_ = {};  // the parts are known again at the next coupling
   if (auto* t = gas_.turbulence()) {
     if (s.turbulent_kinetic_energy.empty())
       throw std::runtime_error("checkpoint: the case has gas.turbulence: k_epsilon, but the checkpoint holds no k-epsilon "

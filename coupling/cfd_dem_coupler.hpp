@@ -45,6 +45,14 @@ struct CouplingHostState {
   CouplingMeasurement last;            // the last gas step's measurements, reported until the next
 };
 
+// The drag and pressure-gradient parts of the last coupling's force per particle, with the ids of
+// the particles they belong to (the DEM may have reordered its particles since).
+template <class MemorySpace>
+struct GasForceParts {
+  Kokkos::View<const long long*, MemorySpace> id;  // empty: no coupling since the start or restart
+  Kokkos::View<const double* [3], MemorySpace> drag, pressure;
+};
+
 template <class ExecSpace>
 class CfdDemCoupler {
  public:
@@ -69,6 +77,9 @@ class CfdDemCoupler {
   const GasSolver<ExecSpace>& gas() const { return gas_; }
   void set_superficial_velocity(double U) { gas_.set_superficial_velocity(U); }
   const ParticleGasCoupling<ExecSpace>& exchange() const { return coupling_; }
+  GasForceParts<typename ExecSpace::memory_space> force_parts() const {
+    return {force_ids_, coupling_.drag_forces(), coupling_.pressure_forces()};
+  }
   const CouplingSettings& settings() const { return settings_; }
   double gas_seconds() const { return gas_seconds_; }
 
@@ -83,6 +94,7 @@ class CfdDemCoupler {
   GasSolver<ExecSpace> gas_;
   ParticleGasCoupling<ExecSpace> coupling_;
   Kokkos::View<double* [3], typename ExecSpace::memory_space> force_;
+  Kokkos::View<long long*, typename ExecSpace::memory_space> force_ids_;  // the particles' ids at the last coupling
   CouplingMeasurement last_;
   double gas_seconds_ = 0;
   double particle_volume_ = 0;  // sum of V_i [m^3]

@@ -66,6 +66,9 @@ class ParticleGasCoupling {
   // Porosity and slip seen by each particle at the last exchange (output, tests).
   Kokkos::View<double*, memory_space> particle_porosity() const { return particle_eps_; }
   Kokkos::View<double*, memory_space> particle_beta() const { return beta_; }
+  // The two parts of the last particle_forces per particle (indexed as the particles were then).
+  Kokkos::View<const double* [3], memory_space> drag_forces() const { return drag_force_; }
+  Kokkos::View<const double* [3], memory_space> pressure_forces() const { return pressure_force_; }
   // Cell-centre gas velocity of the last particle_forces (what the particles read) [m/s].
   CellVecView cell_velocity() const { return cell_velocity_; }
 

@@ -21,6 +21,17 @@ struct GasSnapshotFields {
   std::size_t cells() const { return static_cast<std::size_t>(nx) * ny * nz; }
 };
 
+// A per-particle array beyond the fixed ones (the forces taken apart, cluster labels), written
+// under its own name and listed in the XDMF index: real or integer values, n x components.
+struct ParticleField {
+  std::string name;
+  int components = 1;
+  std::vector<double> real;        // either this
+  std::vector<long long> integer;  // or this
+  bool is_integer() const { return !integer.empty() || real.empty(); }
+  std::size_t values() const { return is_integer() ? integer.size() : real.size(); }
+};
+
 struct ParticleSnapshot {  // host arrays, row-major, one row per particle
   double time = 0;
   long long step = 0;
@@ -31,6 +42,7 @@ struct ParticleSnapshot {  // host arrays, row-major, one row per particle
   std::vector<double> semi_axes;     // 3n (a, b, c) of each particle
   std::vector<double> velocity, angular_velocity, force, torque;  // 3n each
   std::vector<int> coordination;     // n
+  std::vector<ParticleField> fields;  // more per-particle arrays, each with its own name
   GasSnapshotFields gas;             // empty (nx = 0) for a DEM-only run
   std::size_t size() const { return id.size(); }
 };
@@ -42,7 +54,9 @@ struct ParticleSnapshot {  // host arrays, row-major, one row per particle
 //                       sphere of radius 0.5 scales the sphere by the eigenvalues along the
 //                       eigenvectors and so draws each particle's true ellipsoid.
 // With gas, the same file holds gas_porosity, gas_pressure (nz, ny, nx) and gas_velocity
-// (nz, ny, nx, 3) as cell data of a second XDMF grid (3DCoRectMesh) at the same time.
+// (nz, ny, nx, 3) as cell data of a second XDMF grid (3DCoRectMesh) at the same time. The extra
+// `fields` are datasets of their own names, listed in the root attribute "particle_fields"
+// ("name:components:i|f" joined by ';') so that a resumed series indexes them again.
 class SnapshotWriter {
  public:
   // A new series: creates the directory if needed and removes snapshot files
@@ -72,6 +86,7 @@ class SnapshotWriter {
     double gas_origin[3] = {0, 0, 0};
     double gas_spacing[3] = {0, 0, 0};
     bool gas_turbulence = false;  // the file holds k and mu_t
+    std::string fields;           // the "particle_fields" attribute: the extra arrays
   };
   SnapshotWriter(std::string directory, std::vector<Entry> entries);
   void write_xdmf() const;

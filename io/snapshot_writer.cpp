@@ -88,6 +88,11 @@ void validate(const ParticleSnapshot& s) {
   require_length("angular_velocity", s.angular_velocity.size(), n, 3);
   require_length("force", s.force.size(), n, 3);
   require_length("torque", s.torque.size(), n, 3);
+  for (const ParticleField& f : s.fields) {
+    if (f.name.empty() || f.name.find_first_of(":;/ ") != std::string::npos || f.components < 1)
+      throw std::invalid_argument("ParticleSnapshot: field name '" + f.name + "' or its components are not valid");
+    require_length(f.name.c_str(), f.values(), n, f.components);
+  }
   const std::size_t cells = s.gas.cells();
   if (s.gas.porosity.size() != cells || s.gas.pressure.size() != cells || s.gas.velocity.size() != 3 * cells)
     throw std::invalid_argument("ParticleSnapshot: the gas arrays do not match the gas grid's " + std::to_string(cells) +
@@ -129,6 +134,32 @@ std::vector<double> axes_tensors(const ParticleSnapshot& s) {
   return tensors;
 }
 
+// "name:components:i|f" per extra field, joined by ';'.
+std::string field_list(const ParticleSnapshot& s) {
+  std::string out;
+  for (const ParticleField& f : s.fields)
+    out += (out.empty() ? "" : ";") + f.name + ":" + std::to_string(f.components) + ":" + (f.is_integer() ? "i" : "f");
+  return out;
+}
+
+struct ListedField {
+  std::string name;
+  int components = 1;
+  bool integer = false;
+};
+
+std::vector<ListedField> parse_field_list(const std::string& list) {
+  std::vector<ListedField> out;
+  std::istringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ';')) {
+    const auto a = item.find(':'), b = item.rfind(':');
+    if (a == std::string::npos || b == a) continue;
+    out.push_back({item.substr(0, a), std::stoi(item.substr(a + 1, b - a - 1)), item.substr(b + 1) == "i"});
+  }
+  return out;
+}
+
 // The snapshot file's bytes, built in memory.
 std::string snapshot_file_contents(const std::string& path, const ParticleSnapshot& s) {
   const hsize_t n = s.size();
@@ -148,6 +179,14 @@ std::string snapshot_file_contents(const std::string& path, const ParticleSnapsh
   file.write_dataset("torque", {n, 3}, s.torque.data());
   file.write_dataset("orientation", {n, 3}, symmetry_axes(s).data());
   file.write_dataset("axes_tensor", {n, 9}, axes_tensors(s).data());
+  for (const ParticleField& f : s.fields) {
+    const std::vector<hsize_t> dims = f.components == 1 ? std::vector<hsize_t>{n} : std::vector<hsize_t>{n, hsize_t(f.components)};
+    if (f.is_integer())
+      file.write_dataset(f.name, dims, f.integer.data());
+    else
+      file.write_dataset(f.name, dims, f.real.data());
+  }
+  if (!s.fields.empty()) file.write_text_attribute("particle_fields", field_list(s));
   if (s.gas.cells() > 0) {
     const GasSnapshotFields& g = s.gas;
     const hsize_t nx = g.nx, ny = g.ny, nz = g.nz;
@@ -221,6 +260,7 @@ SnapshotWriter SnapshotWriter::resume(std::string directory, double time) {
       entry.time = file.read_attribute<double>("time");
       entry.step = file.read_attribute<long long>("step");
       entry.particles = file.read_dataset<long long>("id").size();
+      if (file.has_attribute("particle_fields")) entry.fields = file.read_text_attribute("particle_fields");
       if (file.has_child("gas_grid_cells")) {
         const auto cells = file.read_dataset<long long>("gas_grid_cells");
         const auto origin = file.read_dataset<double>("gas_grid_origin");
@@ -252,11 +292,16 @@ void SnapshotWriter::write(const ParticleSnapshot& snapshot) {
   const int index = entries_.empty() ? 0 : entries_.back().index + 1;
   const std::string path = (fs::path(directory_) / snapshot_file_name(index)).string();
   write_file_atomically(path, snapshot_file_contents(path, snapshot));
-  Entry entry{index, snapshot.time, snapshot.step, snapshot.size()};
+  Entry entry;
+  entry.index = index;
+  entry.time = snapshot.time;
+  entry.step = snapshot.step;
+  entry.particles = snapshot.size();
   entry.gas_cells[0] = snapshot.gas.nx;
   entry.gas_cells[1] = snapshot.gas.ny;
   entry.gas_cells[2] = snapshot.gas.nz;
   entry.gas_turbulence = !snapshot.gas.turbulent_kinetic_energy.empty();
+  entry.fields = field_list(snapshot);
   for (int k = 0; k < 3; ++k) {
     entry.gas_origin[k] = snapshot.gas.origin[k];
     entry.gas_spacing[k] = snapshot.gas.spacing[k];
@@ -293,6 +338,12 @@ void SnapshotWriter::write_xdmf() const {
       out << "        <Attribute Name=\"" << f.name << "\" AttributeType=\"" << f.attribute_type
           << "\" Center=\"Node\">\n"
           << "          " << data_item(file, f.name, e.particles, f.components, f.number_type, f.precision) << "\n"
+          << "        </Attribute>\n";
+    }
+    for (const ListedField& f : parse_field_list(e.fields)) {
+      out << "        <Attribute Name=\"" << f.name << "\" AttributeType=\"" << (f.components == 3 ? "Vector" : f.components == 1 ? "Scalar" : "Matrix")
+          << "\" Center=\"Node\">\n"
+          << "          " << data_item(file, f.name.c_str(), e.particles, f.components, f.integer ? "Int" : "Float", 8) << "\n"
           << "        </Attribute>\n";
     }
     out << "      </Grid>\n";

@@ -26,29 +26,6 @@ namespace {
 // one thread of two waiting a tenth of a sphere step at the barrier (BENCHMARKS.md).
 constexpr int particles_per_chunk = 128;
 
-// The walls of a box as (point on the plane, unit normal into the domain), with a flag per
-// wall saying whether it exists.
-struct WallSet {
-  Vec3 point[wall_count];
-  Vec3 normal[wall_count];
-  int active[wall_count];
-};
-
-WallSet make_walls(const Box& box) {
-  WallSet w{};
-  w.point[wall_x_lo] = box.lo, w.normal[wall_x_lo] = {1, 0, 0};
-  w.point[wall_x_hi] = box.hi, w.normal[wall_x_hi] = {-1, 0, 0};
-  w.point[wall_y_lo] = box.lo, w.normal[wall_y_lo] = {0, 1, 0};
-  w.point[wall_y_hi] = box.hi, w.normal[wall_y_hi] = {0, -1, 0};
-  w.point[wall_z_lo] = box.lo, w.normal[wall_z_lo] = {0, 0, 1};
-  w.point[wall_z_hi] = box.hi, w.normal[wall_z_hi] = {0, 0, -1};
-  w.active[wall_x_lo] = w.active[wall_x_hi] = 1;
-  w.active[wall_y_lo] = w.active[wall_y_hi] = box.periodic_y ? 0 : 1;
-  w.active[wall_z_lo] = 1;
-  w.active[wall_z_hi] = box.lid ? 1 : 0;
-  return w;
-}
-
 // A stored GP root of the pair (i, j) as the root of (j, i): s -> 1 - s. The markers outside
 // (0, 1) (-1: cold start; 0: a sphere pair's unused roots) stay as they are.
 KOKKOS_INLINE_FUNCTION double mirrored_root(double s) { return (s > 0 && s < 1) ? 1 - s : s; }
@@ -284,6 +261,7 @@ void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions,
   pair_tangential_ = View<double* [3]>("pair_tangential", np);
   pair_warm_start_ = View<double* [2]>("pair_warm_start", np);
   pair_vdw_normal_ = View<double* [3]>("pair_vdw_normal", np);
+  pair_vdw_force_ = View<double* [3]>("pair_vdw_force", cohesion_range() > 0 ? np : 0);
   pair_cohesive_ = View<int*>("pair_cohesive", np);
   pair_overlap_ratio_ = View<double*>("pair_overlap_ratio", np);
   pair_touching_ = View<int*>("pair_touching", np);
@@ -403,6 +381,7 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   kernel.shape_A = shape_A_;
   kernel.shape_Q = shape_Q_;
   kernel.vdw_normal = pair_vdw_normal_;
+  kernel.vdw_force = pair_vdw_force_;
   kernel.cohesive = pair_cohesive_;
   // The sweeps are this step's, so they serve one evaluation.
   kernel.skip_apart = params_.skip_apart_pairs && sweeps_current_ && can_prove_apart();

@@ -12,6 +12,7 @@
 #include "core/domain.hpp"
 #include "core/material.hpp"
 #include "core/particles.hpp"
+#include "kernels/box_walls.hpp"
 #include "kernels/laws/contact_normal.hpp"
 #include "kernels/laws/hertz_mindlin.hpp"
 #include "kernels/laws/van_der_waals.hpp"
@@ -21,9 +22,6 @@
 #include "kernels/step_timers.hpp"
 
 namespace fluidize {
-
-// Flat walls the particles may touch, in a fixed order (index into the wall history).
-enum WallIndex : int { wall_x_lo = 0, wall_x_hi, wall_y_lo, wall_y_hi, wall_z_lo, wall_z_hi, wall_count };
 
 struct DemParameters {
   Box box;
@@ -126,6 +124,11 @@ class DemSolver {
   long long step_count() const { return step_; }
   double time() const { return time_; }
   int list_builds() const { return list_.builds(); }
+  // The pair list and what the last force evaluation left per pair (analysis and output).
+  PairState<memory_space> pair_state() const {
+    return {list_.num_pairs(), list_.first,  list_.second,   list_.offsets, list_.reverse_offsets,
+            list_.reverse_pair, pair_touching_, pair_cohesive_, pair_force_,  pair_vdw_force_};
+  }
 
   // The phases of step(), public only because nvcc allows no device lambda in a private
   // member function; call step() rather than these.
@@ -179,6 +182,7 @@ class DemSolver {
   View<double* [3]> pair_tangential_; // contact history: tangential displacement
   View<double* [2]> pair_warm_start_; // contact history: the GP roots s_i, s_j; < 0 cold
   View<double* [3]> pair_vdw_normal_; // last common normal of an active van der Waals pair, else 0
+  View<double* [3]> pair_vdw_force_;  // with cohesion: the van der Waals part of pair_force_
   View<int*> pair_cohesive_;          // van der Waals active without mechanical contact
   View<double*> pair_overlap_ratio_;
   View<int*> pair_touching_;

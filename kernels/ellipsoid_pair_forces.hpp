@@ -31,6 +31,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   bool exact_normal = false;  // contact.normal: minimum_translation
   View<double*[6]> shape_A, shape_Q;
   View<double* [3]> vdw_normal;
+  View<double* [3]> vdw_force;  // with cohesion: the van der Waals part of the force on the first
   View<int*> cohesive;
   // With skip_apart, pairs not active at the last evaluation that the list proves apart
   // (DemSolver::apart_test) are left unread.
@@ -77,6 +78,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         record.separated(p, true);
         cohesive(p) = 0;
         store3(vdw_normal, p, Vec3{});
+        if (cohesion()) store3(vdw_force, p, Vec3{});
       }
       return apart;
     }
@@ -139,7 +141,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
       store3(record.tangential, p, Vec3{});
       record.warm(p, 0) = record.warm(p, 1) = -1;
     }
-    Vec3 next_normal{};
+    Vec3 next_normal{}, cohesion_force{};
     if (cohesion() && in_range) {
       const VdwPairResult w =
           van_der_waals_pair(vdw, r, frame(i), si.semi_axes, frame(j), sj.semi_axes, g, load3(vdw_normal, p));
@@ -148,10 +150,12 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         t_i += w.torque_i;
         t_j += w.torque_j;
         next_normal = w.normal;
+        cohesion_force = w.force_i;
         cohesive(p) = g.touching ? 0 : 1;
       }
     }
     store3(vdw_normal, p, next_normal);
+    if (cohesion()) store3(vdw_force, p, cohesion_force);
     record.store_load(p, {f_i, t_i, t_j});
     return flags;
   }

@@ -88,6 +88,19 @@ struct PairKernelInputs {
   PairRecord<MemorySpace> record;
 };
 
+// The pair list and what the last force evaluation left per pair, read-only (analysis, output).
+template <class MemorySpace>
+struct PairState {
+  int num_pairs = 0;
+  Kokkos::View<const int*, MemorySpace> first, second;  // first < second
+  Kokkos::View<const int*, MemorySpace> offsets;        // n + 1: pairs whose first is i
+  Kokkos::View<const int*, MemorySpace> reverse_offsets, reverse_pair;  // n + 1, pairs whose second is i
+  Kokkos::View<const int*, MemorySpace> touching;  // mechanical contact
+  Kokkos::View<const int*, MemorySpace> cohesive;  // van der Waals alone (a gap in (0, h_max))
+  Kokkos::View<const double* [3], MemorySpace> force;      // on the first particle, all parts
+  Kokkos::View<const double* [3], MemorySpace> vdw_force;  // its van der Waals part; empty without cohesion
+};
+
 KOKKOS_INLINE_FUNCTION double effective_mass(const Shape& si, const Shape& sj) {
   return si.mass * sj.mass / (si.mass + sj.mass);
 }
