@@ -4,8 +4,10 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <sstream>
 
 #include "apps/cli_errors.hpp"
+#include "apps/python_plot.hpp"
 
 namespace fluidize::cli {
 
@@ -56,6 +58,24 @@ void register_commands(CLI::App& app, Commands& commands) {
   commands.experiment->add_flag("--collect", x.collect, "Only rebuild results.csv and results.json");
   commands.experiment->add_flag("--no-plot", x.no_plot, "Write the tables only");
 
+  commands.render = app.add_subcommand(
+      "render", "Draw a snapshot of a thin bed (PNG), or a run's snapshots as an animation (GIF), seen along y");
+  RenderOptions& d = commands.render_options;
+  commands.render->add_option("input", d.input, "A snapshot (particles_NNNNNN.h5) or a run's output directory")
+      ->required()
+      ->check(CLI::ExistingPath);
+  commands.render->add_option("--color", d.color,
+                              "speed, force_ratio (F_pf,z / m g), coordination, cluster, contact_cluster, chain, "
+                              "cohesive_neighbours, or a per-particle dataset of the snapshot");
+  commands.render->add_option("-o,--output", d.output, "Picture to write (default: next to the input)");
+  commands.render->add_flag("--animate", d.animate, "All snapshots of a run directory as one GIF");
+  commands.render->add_option("--vmin", d.vmin, "Lower end of the colour scale")->each([&d](const std::string&) {
+    d.has_vmin = true;
+  });
+  commands.render->add_option("--vmax", d.vmax, "Upper end of the colour scale")->each([&d](const std::string&) {
+    d.has_vmax = true;
+  });
+
   commands.vdw = app.add_subcommand("vdw", "The seed's cohesion figures (Fig. 1c, Fig. 7) as CSV and plots");
   VdwOptions& w = commands.vdw_options;
   commands.vdw->add_option("-o,--output", w.output_dir, "Output directory")->required();
@@ -63,6 +83,24 @@ void register_commands(CLI::App& app, Commands& commands) {
   commands.vdw->add_option("--potential-diameter", w.potential_diameter, "d_p of the Fig. 1c potential [m]")
       ->check(CLI::Range(1e-6, 1e-1));
   commands.vdw->add_flag("--no-plot", w.no_plot, "Write the CSV files only");
+}
+
+namespace {
+std::string exact(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+}  // namespace
+
+int run_render(const RenderOptions& o) {
+  std::vector<std::string> args{o.input, "--color", o.color};
+  if (!o.output.empty()) args.insert(args.end(), {"--output", o.output});
+  if (o.animate) args.push_back("--animate");
+  if (o.has_vmin) args.insert(args.end(), {"--vmin", exact(o.vmin)});
+  if (o.has_vmax) args.insert(args.end(), {"--vmax", exact(o.vmax)});
+  return render_snapshots(args);
 }
 
 bool is_subcommand(const CLI::App& app, const std::string& name) {
@@ -83,6 +121,7 @@ int run_selected(CLI::App& app, Commands& commands, int& kokkos_argc, char** kok
     if (commands.bench->parsed()) return run_bench(commands.bench_options);
     if (commands.vdw->parsed()) return run_vdw(commands.vdw_options);
     if (commands.experiment->parsed()) return run_experiment(commands.experiment_options);
+    if (commands.render->parsed()) return run_render(commands.render_options);
   } catch (const std::exception& e) {
     std::cerr << "fluidize: error: " << e.what() << "\n";
     return exit_failure;

@@ -38,6 +38,15 @@ struct ExperimentOptions {
   bool no_plot = false;       // no PNG figures
 };
 
+struct RenderOptions {
+  std::string input;           // a snapshot file or a run directory
+  std::string color = "speed";
+  std::string output;
+  bool animate = false;
+  double vmin = 0, vmax = 0;
+  bool has_vmin = false, has_vmax = false;
+};
+
 struct Commands {
   CLI::App* info = nullptr;
   CLI::App* run = nullptr;
@@ -48,6 +57,8 @@ struct Commands {
   VdwOptions vdw_options;
   CLI::App* experiment = nullptr;
   ExperimentOptions experiment_options;
+  CLI::App* render = nullptr;
+  RenderOptions render_options;
 };
 
 void register_commands(CLI::App& app, Commands& commands);
@@ -62,5 +73,6 @@ int run_info();
 int run_bench(const BenchOptions& options);
 int run_vdw(const VdwOptions& options);
 int run_experiment(const ExperimentOptions& options);
+int run_render(const RenderOptions& options);
 
 }  // namespace fluidize::cli

@@ -21,8 +21,8 @@ std::string shell_quoted(const std::string& s) {
   return out + "'";
 }
 
-bool python_can_plot() {
-  const std::string probe = std::string(python) + " -c 'import numpy, matplotlib' >/dev/null 2>&1";
+bool python_has(const char* modules) {
+  const std::string probe = std::string(python) + " -c 'import " + modules + "' >/dev/null 2>&1";
   return std::filesystem::exists(python) && std::system(probe.c_str()) == 0;
 }
 
@@ -31,7 +31,7 @@ bool python_can_plot() {
 bool draw_plots(const std::string& script, const std::string& directory) {
   const std::string path = std::string(FLUIDIZE_SCRIPTS_DIR) + "/" + script;
   const std::string command = std::string(python) + " " + shell_quoted(path) + " " + shell_quoted(directory);
-  if (!std::filesystem::exists(path) || !python_can_plot()) {
+  if (!std::filesystem::exists(path) || !python_has("numpy, matplotlib")) {
     std::cout << "plots not made (needs " << python << " with numpy and matplotlib, and " << path
               << "); make them with:\n  " << command << "\n";
     return true;
@@ -41,6 +41,19 @@ bool draw_plots(const std::string& script, const std::string& directory) {
     return false;
   }
   return true;
+}
+
+int render_snapshots(const std::vector<std::string>& arguments) {
+  const std::string path = std::string(FLUIDIZE_SCRIPTS_DIR) + "/render-snapshot.py";
+  std::string command = std::string(python) + " " + shell_quoted(path);
+  for (const std::string& a : arguments) command += " " + shell_quoted(a);
+  if (!std::filesystem::exists(path) || !python_has("numpy, matplotlib, h5py")) {
+    std::cerr << "fluidize: render needs " << python << " with numpy, matplotlib and h5py (Debian: python3-numpy "
+              << "python3-matplotlib python3-h5py) and " << path << "\n";
+    return 1;
+  }
+  const int status = std::system(command.c_str());
+  return status == 0 ? 0 : 1;
 }
 
 }  // namespace fluidize::cli

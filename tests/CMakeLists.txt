@@ -186,6 +186,13 @@ add_cli_script_test(cli_run_from_packing run_from_packing.sh $<TARGET_FILE:compa
 add_cli_script_test(cli_experiment_resume experiment_resume.sh $<TARGET_FILE:compare_checkpoints>
                     ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-experiment/experiment.yaml)
 add_cli_script_test(cli_experiment_grid experiment_grid.sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-experiment/grid.yaml)
+# The structure outputs (clusters, forces taken apart, render) of a coupled run, and the picture
+# `fluidize render` draws, pixel by pixel.
+add_cli_script_test(cli_structure_outputs structure_outputs.sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-gas-snapshots.yaml)
+set_tests_properties(cli_structure_outputs PROPERTIES PROCESSORS 2 SKIP_RETURN_CODE 77)
+add_test(NAME cli_render_pixels COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_pixels.py
+                                        ${PROJECT_SOURCE_DIR}/scripts/render-snapshot.py ${CMAKE_CURRENT_BINARY_DIR}/cli_render_pixels)
+set_tests_properties(cli_render_pixels PROPERTIES SKIP_RETURN_CODE 77)
 if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "openmp")
   add_cli_script_test(validation_coarse_experiment coarse_experiment_validation.sh
                       ${PROJECT_SOURCE_DIR}/examples/experiments/coarse-spheres/experiment.yaml)
