@@ -17,16 +17,6 @@ namespace {
 using ExecSpace = Kokkos::DefaultExecutionSpace;
 using Solver = DemSolver<ExecSpace>;
 
-int count_cohesion_only(const Solver& solver, const ParticleForceParts<ExecSpace::memory_space>& parts) {
-  const auto coordination = solver.coordination();
-  const auto held = parts.cohesive_neighbours;
-  int count = 0;
-  Kokkos::parallel_reduce(
-      "structure::cohesion_only", Kokkos::RangePolicy<ExecSpace>(0, solver.particles().size()),
-      KOKKOS_LAMBDA(const int i, int& c) { c += coordination(i) == 0 && held(i) > 0 ? 1 : 0; }, count);
-  return count;
-}
-
 ParticleField real_field(const char* name, int components, std::vector<double> values) {
   ParticleField f;
   f.name = name;
@@ -84,7 +74,7 @@ StructureCounts measure_structure(const Solver& solver) {
   StructureCounts s;
   s.contact = count_clusters<ExecSpace>(find_clusters<ExecSpace>(pairs, id, ClusterBond::contact), id);
   s.bond = count_clusters<ExecSpace>(find_clusters<ExecSpace>(pairs, id, ClusterBond::cohesion), id);
-  s.cohesion_only = count_cohesion_only(solver, particle_force_parts(solver));
+  s.cohesion_only = count_cohesion_only<ExecSpace>(solver.coordination(), particle_force_parts(solver));
   return s;
 }
 

@@ -146,13 +146,14 @@ Experiment read_experiment(const std::string& path) {
   if (!top.IsMap()) throw ExperimentFileError(path + ": an experiment file is a map of keys");
   const std::set<std::string> known{"packing",       "gas_case",           "velocities",   "velocities_over_umf",
                                     "umf_correlation", "umf_porosity",     "steady_window", "bubbling_threshold",
-                                    "bubble_fraction_threshold", "weight_level", "protocol", "ramp_hold", "grid"};
+                                    "bubble_fraction_threshold", "weight_level", "protocol", "ramp_hold", "grid",
+                                    "snapshot_interval"};
   for (const auto& item : top) {
     const std::string key = item.first.as<std::string>();
     if (!known.count(key))
       fail(path, key, "unknown key (known: packing, gas_case, velocities or velocities_over_umf with umf_correlation "
                       "and umf_porosity, steady_window, bubbling_threshold, bubble_fraction_threshold, weight_level, "
-                      "protocol, ramp_hold, grid)");
+                      "protocol, ramp_hold, grid, snapshot_interval)");
   }
   ExperimentPlan common;
   common.path = path;
@@ -167,6 +168,7 @@ Experiment read_experiment(const std::string& path) {
   common.bubble_fraction_threshold =
       positive_number(path, top, "bubble_fraction_threshold", common.bubble_fraction_threshold, false);
   common.weight_level = positive_number(path, top, "weight_level", common.weight_level, false);
+  common.snapshot_interval = positive_number(path, top, "snapshot_interval", 0, false);
   if (const YAML::Node p = top["protocol"]) {
     const std::string protocol = p.IsScalar() ? p.as<std::string>() : "";
     if (protocol != "points" && protocol != "ramp")
@@ -221,6 +223,7 @@ std::string ramp_case_text(const ExperimentPlan& plan) {
   c["gas"]["sweep"] = sweep;
   // The sweep ends the run; end_time only bounds it, with room for the rounding to gas steps.
   c["time"]["end_time"] = 2 * plan.ramp_hold * static_cast<double>(levels.size());
+  if (plan.snapshot_interval > 0) c["output"]["snapshot_interval"] = plan.snapshot_interval;
   return case_text(plan, c, "ramp");
 }
 
@@ -235,6 +238,7 @@ std::string point_case_text(const ExperimentPlan& plan, double velocity) {
   c["gas"]["superficial_velocity"] = velocity;
   // Held until steady by the experiment's own window, unless the gas case says otherwise.
   if (!c["gas"]["hold"]) c["gas"]["hold"]["steady_window"] = plan.steady_window;
+  if (plan.snapshot_interval > 0) c["output"]["snapshot_interval"] = plan.snapshot_interval;
   return case_text(plan, c, point_name(velocity));
 }
 

@@ -18,6 +18,7 @@
 //   ramp_hold: 0.2             #   down again, each level held until steady, at most ramp_hold [s]
 //                              #   (>= 2 steady windows)
 //   grid: {aspect_ratios: [0.5, 1, 2.5]}   # optional: series over alpha, d and A_H
+//   snapshot_interval: 0.01    # optional [s]: each point's output.snapshot_interval (pictures)
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,6 +54,7 @@ struct ExperimentPlan {
   double weight_level = 1.0;
   bool ramp = false;         // protocol: ramp
   double ramp_hold = 0;      // [s] per level
+  double snapshot_interval = 0;  // [s]: set in every point's case when > 0
   CaseConfig packing;        // both cases, read and checked
   CaseConfig gas_case;
 };

@@ -206,3 +206,10 @@ add_test(NAME cli_run_overlap_guard COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FI
          "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/guard-overlap.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_guard;-q;--overwrite"
          -DEXPECT_RC=1 "-DEXPECT_TEXT=run stopped at step [0-9]+ .*particle [0-9]+ overlaps .*failure_checkpoint.h5"
          -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
+# The longest command-line runs: the optimised builds (openmp, clang) run them; the sanitizer
+# build, five to ten times slower, leaves them out (its preset excludes the label), since the
+# restart and output code they drive is also driven by the shorter cli_* tests it does run.
+set_property(TEST cli_run_kill_and_restart_loop cli_experiment_grid cli_experiment_resume cli_structure_outputs
+                  cli_gas_sweep_hold_run_identical_restart cli_gas_sweep_hold_run_identical_threads
+                  cli_gas_hold_run_identical_restart cli_gas_hold_run_identical_threads
+             APPEND PROPERTY LABELS long_cli)

@@ -75,4 +75,16 @@ ParticleForceParts<typename ExecSpace::memory_space> particle_force_parts(const 
   return out;
 }
 
+// Particles touching nobody that hold a neighbour by cohesion alone (the seed's Fig. 8 members).
+template <class ExecSpace>
+int count_cohesion_only(const Kokkos::View<int*, typename ExecSpace::memory_space>& coordination,
+                        const ParticleForceParts<typename ExecSpace::memory_space>& parts) {
+  const auto held = parts.cohesive_neighbours;
+  int count = 0;
+  Kokkos::parallel_reduce(
+      "structure::cohesion_only", Kokkos::RangePolicy<ExecSpace>(0, static_cast<int>(held.extent(0))),
+      KOKKOS_LAMBDA(const int i, int& c) { c += coordination(i) == 0 && held(i) > 0 ? 1 : 0; }, count);
+  return count;
+}
+
 }  // namespace fluidize

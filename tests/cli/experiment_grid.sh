@@ -2,7 +2,8 @@
 # `fluidize experiment` with a grid: a series per aspect ratio, each poured once and run at its
 # points, the series' results and the campaign table (a row per series) written; a rerun reruns
 # nothing; --point K picks the K-th run across the series; sizes scale the case's lengths and
-# Hamaker constants set the material's; a bad grid is refused naming the key.
+# Hamaker constants set the material's; snapshot_interval reaches every point; a bad grid is
+# refused naming the key.
 # Usage: experiment_grid.sh FLUIDIZE GRID_EXPERIMENT WORKDIR
 set -euo pipefail
 fluidize=$1 experiment=$2 work=$3
@@ -19,6 +20,9 @@ for s in alpha_1 alpha_1.5; do
 done
 grep -q 'aspect_ratio: 1.5' "$work/a/series/alpha_1.5/packing.yaml" || fail "the alpha 1.5 packing is not of alpha 1.5"
 grep -q 'aspect_ratio: 1.5' "$work/a/series/alpha_1.5/points/u_0.80000/case.yaml" || fail "its points are not either"
+grep -q 'snapshot_interval: 0.002' "$work/a/series/alpha_1.5/points/u_0.80000/case.yaml" ||
+  fail "the experiment's snapshot_interval is not in its points' cases"
+[[ $(ls "$work"/a/series/alpha_1.5/points/u_0.80000/particles_*.h5 | wc -l) -ge 3 ]] || fail "the points kept no snapshots"
 [[ "$(cut -d, -f1,2 "$work/a/campaign.csv" | tail -n +2 | tr '\n' ' ')" == "alpha_1,1 alpha_1.5,1.5 " ]] ||
   fail "campaign.csv lacks a row per series: $(cat "$work/a/campaign.csv")"
 grep -q '"eq11_fit"' "$work/a/campaign.json" || fail "campaign.json lacks the eq. 11 fit"
