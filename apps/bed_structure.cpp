@@ -136,7 +136,7 @@ JsonObject structure_summary(const std::filesystem::path& directory, double from
   std::sort(files.begin(), files.end());
   std::map<long long, double> by_contact, by_bond;
   int snapshots = 0;
-  double chains = 0, chain_members = 0, cohesion_only = 0, longest = 0, length_sum = 0, window_from = -1, window_to = 0;
+  double chains = 0, chain_members = 0, chain_held_alone = 0, cohesion_only = 0, longest = 0, length_sum = 0, window_from = -1, window_to = 0;
   for (const auto& path : files) {
     const h5::Node file = h5::open_file_read(path.string());
     const double time = file.read_attribute<double>("time");
@@ -152,8 +152,9 @@ JsonObject structure_summary(const std::filesystem::path& directory, double from
     const std::vector<long long> held = file.read_dataset<long long>("cohesive_neighbours");
     std::map<long long, double> chain_of;
     for (std::size_t i = 0; i < bond.size(); ++i) {
-      if (length[i] > 0) chain_of[bond[i]] = length[i], ++chain_members;
-      if (coordination[i] == 0 && held[i] > 0) ++cohesion_only;
+      const bool held_alone = coordination[i] == 0 && held[i] > 0;
+      if (length[i] > 0) chain_of[bond[i]] = length[i], ++chain_members, chain_held_alone += held_alone ? 1 : 0;
+      if (held_alone) ++cohesion_only;
     }
     chains += double(chain_of.size());
     for (const auto& [l, len] : chain_of) length_sum += len, longest = std::max(longest, len);
@@ -167,6 +168,7 @@ JsonObject structure_summary(const std::filesystem::path& directory, double from
   c.set("criterion", "bond cluster of >= 3 members with sqrt(l1/l2) >= 3 of its gyration tensor")
       .set("mean_chains_per_snapshot", chains / snapshots)
       .set("mean_members_per_snapshot", chain_members / snapshots)
+      .set("mean_members_held_by_cohesion_alone", chain_held_alone / snapshots)
       .set("mean_length_m", chains > 0 ? length_sum / chains : 0.0)
       .set("longest_m", longest);
   o.set("chains", c);
