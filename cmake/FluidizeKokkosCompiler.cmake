@@ -2,6 +2,8 @@
 # before project(), because a CUDA Kokkos 3.4 needs its nvcc_wrapper as the C++ compiler.
 #
 #   FLUIDIZE_KOKKOS_BACKEND = openmp (default) | serial | cuda
+#   FLUIDIZE_KOKKOS_SOURCE  = a Kokkos release's source tarball (kokkos-4.6.01.tar.xz, ...) to
+#                             build instead of Debian's 3.4.01 (openmp or serial)
 #
 # A user's own Kokkos (Kokkos_DIR, Kokkos_ROOT or CMAKE_PREFIX_PATH) always wins; for a
 # CUDA Kokkos of their own they set CMAKE_CXX_COMPILER themselves, as Kokkos documents.
@@ -27,9 +29,15 @@ foreach(_prefix IN LISTS _fluidize_prefixes)
   endforeach()
 endforeach()
 
+set(FLUIDIZE_KOKKOS_SOURCE "" CACHE FILEPATH "A Kokkos release's source tarball to build instead of Debian's 3.4.01")
 if(NOT _fluidize_user_kokkos)
+  set(_fluidize_kokkos_build bash "${CMAKE_CURRENT_LIST_DIR}/../scripts/build-kokkos.sh" "${FLUIDIZE_KOKKOS_BACKEND}")
+  if(FLUIDIZE_KOKKOS_SOURCE)
+    set(_fluidize_kokkos_build bash "${CMAKE_CURRENT_LIST_DIR}/../scripts/build-kokkos-release.sh"
+                               "${FLUIDIZE_KOKKOS_BACKEND}" "${FLUIDIZE_KOKKOS_SOURCE}")
+  endif()
   execute_process(
-    COMMAND bash "${CMAKE_CURRENT_LIST_DIR}/../scripts/build-kokkos.sh" "${FLUIDIZE_KOKKOS_BACKEND}"
+    COMMAND ${_fluidize_kokkos_build}
     OUTPUT_VARIABLE _fluidize_kokkos_prefix
     OUTPUT_STRIP_TRAILING_WHITESPACE
     RESULT_VARIABLE _fluidize_kokkos_rc)

@@ -5,6 +5,9 @@
 # are built (so device code is compiled) and run only with FLUIDIZE_RUN_DEVICE_TESTS=ON.
 option(FLUIDIZE_RUN_DEVICE_TESTS "Register the CUDA test binaries with CTest (needs a GPU)" OFF)
 
+# Every GoogleTest binary, so a build can stop at them (scripts/test-kokkos4.sh, the clang stage).
+add_custom_target(fluidize_unit_tests)
+
 set(_fluidize_space_SERIAL Kokkos::Serial)
 set(_fluidize_space_OPENMP Kokkos::OpenMP)
 set(_fluidize_space_CUDA Kokkos::Cuda)
@@ -18,6 +21,7 @@ function(fluidize_add_test name)
     target_compile_definitions(${target} PRIVATE TEST_EXECSPACE=${_fluidize_space_${backend}})
     target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest)
     fluidize_project_target(${target})
+    add_dependencies(fluidize_unit_tests ${target})
     set(env "FLUIDIZE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
     if(backend STREQUAL "SERIAL")
       add_test(NAME ${target} COMMAND ${target})
@@ -30,9 +34,16 @@ function(fluidize_add_test name)
       foreach(threads 1 2)
         add_test(NAME ${target}_${threads}t COMMAND ${target} --kokkos-threads=${threads})
         # PROCESSORS keeps ctest -j from oversubscribing the cores: OpenMP barriers on a
-        # descheduled thread made small-kernel tests hundreds of times slower.
+        # descheduled thread made small-kernel tests hundreds of times slower. With the cores
+        # its own, a team of two keeps the runtime's default wait (spin a while, then sleep):
+        # PASSIVE put every barrier to sleep and back, five times the time (test_cfd_dem 50 s
+        # against 9 s on 2 cores).
+        set(wait "")
+        if(threads EQUAL 1)
+          set(wait ";OMP_WAIT_POLICY=PASSIVE")
+        endif()
         set_tests_properties(${target}_${threads}t PROPERTIES LABELS openmp PROCESSORS ${threads}
-          ENVIRONMENT "${env};OMP_NUM_THREADS=${threads};OMP_PROC_BIND=false;OMP_WAIT_POLICY=PASSIVE")
+          ENVIRONMENT "${env};OMP_NUM_THREADS=${threads};OMP_PROC_BIND=false${wait}")
       endforeach()
     elseif(backend STREQUAL "CUDA" AND FLUIDIZE_RUN_DEVICE_TESTS)
       add_test(NAME ${target} COMMAND ${target})

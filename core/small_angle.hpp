@@ -25,7 +25,7 @@ KOKKOS_FORCEINLINE_FUNCTION void small_angle_polynomials(T x, T& sin_x, T& cos_x
 }
 
 KOKKOS_INLINE_FUNCTION SinCos small_angle_sincos(double x) {
-  if (!(kx::fabs(x) < 0.1)) return {kx::sin(x), kx::cos(x)};
+  if (!(kx::abs(x) < 0.1)) return {kx::sin(x), kx::cos(x)};
   SinCos r;
   small_angle_polynomials(x, r.sin, r.cos);
   return r;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole test suite: OpenMP (1 and 2 threads) and Serial, then the Serial debug build
-# under AddressSanitizer and UndefinedBehaviorSanitizer, then a Serial build with Clang (the
+# under AddressSanitizer and UndefinedBehaviorSanitizer, then the unit tests of a Serial build with Clang (the
 # host SIMD lanes against the one-item laws with a second compiler).
 source "$(dirname "$0")/common.sh"
 bash scripts/install-deps.sh
