@@ -28,4 +28,7 @@ endforeach()
 set(FLUIDIZE_CUDA OFF)
 if(CUDA IN_LIST Kokkos_DEVICES)
   set(FLUIDIZE_CUDA ON)
+  # A CUDA build's tests are the device ones: its host backend's binaries would never be
+  # registered (the host builds test that backend) and doubled the build's compile time.
+  set(FLUIDIZE_TEST_BACKENDS CUDA)
 endif()

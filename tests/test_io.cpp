@@ -504,6 +504,50 @@ TEST_F(IoTest, SnapshotResumeDropsLaterSnapshotsAndNumbersOn) {
   EXPECT_EQ(open_hdf5_objects(), 0);
 }
 
+// The extra per-particle arrays (forces taken apart, cluster labels): written under their names,
+// indexed in the XDMF with their types and widths, and still indexed after a resume.
+TEST_F(IoTest, ExtraParticleFieldsAreWrittenAndIndexedAcrossResume) {
+  auto with_fields = [](std::size_t n, double time, long long step) {
+    ParticleSnapshot s = make_snapshot(n, time, step, static_cast<std::uint64_t>(step));
+    fluidize::ParticleField force{"contact_force", 3, {}, {}};
+    fluidize::ParticleField label{"bond_cluster", 1, {}, {}};
+    for (std::size_t i = 0; i < n; ++i) {
+      label.integer.push_back(1000 + static_cast<long long>(i / 2));
+      for (int c = 0; c < 3; ++c) force.real.push_back(0.5 * static_cast<double>(i) + c);
+    }
+    s.fields = {force, label};
+    return s;
+  };
+  std::vector<ParticleSnapshot> written;
+  {
+    fluidize::SnapshotWriter writer(dir_.string());
+    for (int k = 0; k < 3; ++k) {
+      written.push_back(with_fields(4 + static_cast<std::size_t>(k), 0.1 * k, 10 * k));
+      writer.write(written.back());
+    }
+  }
+  const std::string before = read_file(path("particles.xdmf"));
+  for (const char* name : {"contact_force", "bond_cluster"})
+    EXPECT_NE(before.find(std::string("Name=\"") + name + "\""), std::string::npos) << name;
+  expect_xdmf_describes(dir_, written, {0, 1, 2});
+  EXPECT_EQ(as_vector<long long>(read_raw(path("particles_000001.h5"), "bond_cluster", H5T_NATIVE_LLONG)),
+            written[1].fields[1].integer);
+  EXPECT_EQ(as_vector<double>(read_raw(path("particles_000001.h5"), "contact_force", H5T_NATIVE_DOUBLE)),
+            written[1].fields[0].real);
+  fluidize::SnapshotWriter resumed = fluidize::SnapshotWriter::resume(dir_.string(), 0.15);
+  EXPECT_EQ(resumed.count(), 2);
+  expect_xdmf_describes(dir_, {written[0], written[1]}, {0, 1});
+  EXPECT_NE(read_file(path("particles.xdmf")).find("Name=\"bond_cluster\""), std::string::npos);
+
+  ParticleSnapshot bad = with_fields(3, 0.2, 20);
+  bad.fields[0].real.pop_back();
+  EXPECT_THROW(resumed.write(bad), std::invalid_argument);
+  bad = with_fields(3, 0.2, 20);
+  bad.fields[1].name = "a/b";
+  EXPECT_THROW(resumed.write(bad), std::invalid_argument);
+  EXPECT_EQ(open_hdf5_objects(), 0);
+}
+
 TEST_F(IoTest, SnapshotWithWrongArrayLengthIsRejectedByName) {
   ParticleSnapshot s = make_snapshot(4, 0, 0, 1);
   s.angular_velocity.pop_back();
