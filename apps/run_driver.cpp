@@ -406,10 +406,12 @@ int CaseRun::finish() {
   const RunEnd end{status_, exit_status_ != 0, wall_, solver_.step_count() - first_step_};
   try {
     JsonObject summary = run_summary(in, end);
-    // The structure over the window the gas averages use (the last level's second half), or at
-    // the end of a DEM-only run.
+    // The structure over the steady window of a run held until steady, else over the window the
+    // gas averages use (the last level's second half), or at the end of a DEM-only run.
     double from = solver_.time();
-    if (record_.active && !record_.samples.empty()) {
+    if (status_ == "steady") {
+      from = hold_.window_begin();
+    } else if (record_.active && !record_.samples.empty()) {
       const double start = averaging_window_start(record_.samples, static_cast<int>(record_.samples.back().level));
       if (start >= 0) from = start;
     }

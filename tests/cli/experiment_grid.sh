@@ -23,6 +23,15 @@ grep -q 'aspect_ratio: 1.5' "$work/a/series/alpha_1.5/points/u_0.80000/case.yaml
 grep -q 'snapshot_interval: 0.002' "$work/a/series/alpha_1.5/points/u_0.80000/case.yaml" ||
   fail "the experiment's snapshot_interval is not in its points' cases"
 [[ $(ls "$work"/a/series/alpha_1.5/points/u_0.80000/particles_*.h5 | wc -l) -ge 3 ]] || fail "the points kept no snapshots"
+if /usr/bin/python3 -c 'import json' 2>/dev/null; then
+  /usr/bin/python3 - "$work/a/series/alpha_1.5/points/u_0.80000/summary.json" <<'PY' || fail "the point's structure summary"
+import json, sys
+s = json.load(open(sys.argv[1]))
+w = s["structure"]
+# A point held until steady: the structure covers the snapshots of its steady window.
+assert s["status"] != "steady" or (w["snapshots"] >= 1 and w["window_s"][1] <= s["simulated_time_s"] + 1e-12), w
+PY
+fi
 [[ "$(cut -d, -f1,2 "$work/a/campaign.csv" | tail -n +2 | tr '\n' ' ')" == "alpha_1,1 alpha_1.5,1.5 " ]] ||
   fail "campaign.csv lacks a row per series: $(cat "$work/a/campaign.csv")"
 grep -q '"eq11_fit"' "$work/a/campaign.json" || fail "campaign.json lacks the eq. 11 fit"

@@ -2,7 +2,8 @@
 # The structure outputs of a coupled run: in each snapshot the per-particle gas force sums to the
 # gas force on all particles that timeseries.csv reports at that time, its drag and pressure parts
 # add up to it and their sums match the drag column; the cluster labels agree with the
-# timeseries' cluster counts; summary.json has the structure; `fluidize render` draws it.
+# timeseries' cluster counts; summary.json has the structure, over the steady window for a run
+# held until steady; `fluidize render` draws it.
 # Usage: structure_outputs.sh FLUIDIZE CASE WORKDIR
 set -euo pipefail
 fluidize=$1 case=$2 work=$3
@@ -47,6 +48,20 @@ assert checked >= 3 and exact >= 1, f"{checked} snapshots with gas, {exact} at a
 s = json.load(open(f"{run}/summary.json"))["structure"]
 assert s["snapshots"] >= 1 and "by_bond" in s and "chains" in s, s
 print(f"structure_outputs: {checked} snapshots checked")
+PY
+# A run held until steady reports the structure over its steady window, not the gas phase's half.
+hold_case=$(dirname "$case")/tiny-gas-hold.yaml
+sed 's/^  progress_interval: 100$/  progress_interval: 100\n  snapshot_interval: 0.001/' "$hold_case" >"$work/hold.yaml"
+OMP_NUM_THREADS=2 "$fluidize" run "$work/hold.yaml" -o "$work/hold" -q >"$work/hold.out" 2>"$work/err" ||
+  fail "the held run failed"
+from=$(sed -n 's/^fluidize: steady over t = \([0-9.e-]*\) \.\. .*/\1/p' "$work/err")
+[[ -n "$from" ]] || fail "the held run did not end steady"
+/usr/bin/python3 - "$work/hold/summary.json" "$from" <<'PY' || fail "the held run's structure window"
+import json, sys
+s = json.load(open(sys.argv[1]))["structure"]
+start = float(sys.argv[2])
+assert s["snapshots"] >= 1 and s["window_s"][0] >= start - 1e-12, (s["snapshots"], s["window_s"], start)
+assert s["snapshots"] <= 5, f"{s['snapshots']} snapshots: more than the steady window holds"
 PY
 "$fluidize" render "$work/run" --color force_ratio -o "$work/bed.png" >"$work/render" 2>&1 || fail "render failed"
 [[ -s "$work/bed.png" ]] || fail "render wrote no picture"
