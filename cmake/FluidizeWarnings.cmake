@@ -13,6 +13,15 @@ if(FLUIDIZE_CUDA)
   foreach(_diag 20011 20012 20013 20014 20015)
     target_compile_options(fluidize_options INTERFACE "SHELL:-Xcudafe --diag_error=${_diag}")
   endforeach()
+  # Multiply-add contraction, the project's policy on every backend: none by default. The host
+  # code is built as the CPU builds are; on the device nvcc would fuse a*b+c into one rounding,
+  # so a GPU run would leave the CPU run's trajectory from the first contact on. With
+  # FLUIDIZE_CUDA_FMAD=ON it may (faster, results no longer the CPU's up to the math library).
+  option(FLUIDIZE_CUDA_FMAD "Let nvcc contract multiply-adds in device code (faster; results leave the CPU build's)" OFF)
+  target_compile_options(fluidize_options INTERFACE -fno-math-errno -ffp-contract=off)
+  if(NOT FLUIDIZE_CUDA_FMAD)
+    target_compile_options(fluidize_options INTERFACE --fmad=false)
+  endif()
   if(FLUIDIZE_WERROR)
     target_compile_options(fluidize_options INTERFACE -Werror)
   endif()
