@@ -42,13 +42,7 @@ if [[ ! -f "$src/CMakeLists.txt" ]]; then
   [[ -n "$inner" ]] || { log "no CMakeLists.txt in $tarball"; exit 1; }
   tmp="$src.tmp" && mv "$inner" "$tmp" && rm -rf "$src" && mv "$tmp" "$src"
 fi
-build="$cache/build/kokkos-$version-$backend"
-rm -rf "$build"
-log "configuring Kokkos $version ($backend)"
-cmake -S "$src" -B "$build" -G Ninja "${cmake_args[@]}" >"$cache/kokkos-$version-$backend-configure.log" 2>&1 ||
-  { tail -n 40 "$cache/kokkos-$version-$backend-configure.log" >&2; exit 1; }
-log "building Kokkos $version ($backend)"
-cmake --build "$build" --target install -j"$(nproc)" >"$cache/kokkos-$version-$backend-build.log" 2>&1 ||
-  { tail -n 40 "$cache/kokkos-$version-$backend-build.log" >&2; exit 1; }
-rm -rf "$build" "$src"
+source "$(dirname "$0")/kokkos-install.sh"
+install_kokkos "$src" "$prefix" "kokkos-$version-$backend" "$version ($backend)" "${cmake_args[@]}" || exit 1
+rm -rf "$src"
 echo "$prefix"

@@ -91,13 +91,6 @@ PY
   *) echo "build-kokkos: unknown backend '$backend' (openmp, serial or cuda)" >&2; exit 2 ;;
 esac
 
-build="$cache/build/kokkos-$version-$backend"
-rm -rf "$build"
-log "configuring Kokkos $version ($backend)"
-cmake -S "$src" -B "$build" -G Ninja "${cmake_args[@]}" >"$cache/kokkos-$backend-configure.log" 2>&1 ||
-  { tail -n 40 "$cache/kokkos-$backend-configure.log" >&2; exit 1; }
-log "building Kokkos $version ($backend)"
-cmake --build "$build" --target install -j"$(nproc)" >"$cache/kokkos-$backend-build.log" 2>&1 ||
-  { tail -n 40 "$cache/kokkos-$backend-build.log" >&2; exit 1; }
-rm -rf "$build"
+source "$(dirname "$0")/kokkos-install.sh"
+install_kokkos "$src" "$prefix" "kokkos-$backend" "$version ($backend)" "${cmake_args[@]}" || exit 1
 echo "$prefix"
