@@ -74,7 +74,8 @@ StructureCounts measure_structure(const Solver& solver) {
   StructureCounts s;
   s.contact = count_clusters<ExecSpace>(find_clusters<ExecSpace>(pairs, id, ClusterBond::contact), id);
   s.bond = count_clusters<ExecSpace>(find_clusters<ExecSpace>(pairs, id, ClusterBond::cohesion), id);
-  s.cohesion_only = count_cohesion_only<ExecSpace>(solver.coordination(), particle_force_parts(solver));
+  s.cohesion_only = count_cohesion_only<ExecSpace>(solver.coordination(),
+                                                   cohesive_neighbours<ExecSpace>(pairs, solver.particles().size()));
   return s;
 }
 

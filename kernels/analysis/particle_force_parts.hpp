@@ -20,15 +20,31 @@ struct ParticleForceParts {
   Kokkos::View<int*, MemorySpace> cohesive_neighbours;
 };
 
+// The neighbours each particle holds by cohesion alone (within h_max, not touching).
+template <class ExecSpace>
+Kokkos::View<int*, typename ExecSpace::memory_space> cohesive_neighbours(
+    const PairState<typename ExecSpace::memory_space>& pairs, int n) {
+  Kokkos::View<int*, typename ExecSpace::memory_space> held("force_parts.cohesive_neighbours", n);
+  Kokkos::parallel_for(
+      "dem::cohesive_neighbours", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const int i) {
+        int count = 0;
+        for (int p = pairs.offsets(i); p < pairs.offsets(i + 1); ++p) count += pairs.cohesive(p);
+        for (int k = pairs.reverse_offsets(i); k < pairs.reverse_offsets(i + 1); ++k)
+          count += pairs.cohesive(pairs.reverse_pair(k));
+        held(i) = count;
+      });
+  return held;
+}
+
 template <class ExecSpace>
 ParticleForceParts<typename ExecSpace::memory_space> particle_force_parts(const DemSolver<ExecSpace>& solver) {
   using memory_space = typename ExecSpace::memory_space;
   const int n = solver.particles().size();
+  const PairState<memory_space> pairs = solver.pair_state();
   ParticleForceParts<memory_space> out{Kokkos::View<double* [3], memory_space>("force_parts.contact", n),
                                        Kokkos::View<double* [3], memory_space>("force_parts.cohesion", n),
-                                       Kokkos::View<int*, memory_space>("force_parts.cohesive_neighbours", n)};
+                                       cohesive_neighbours<ExecSpace>(pairs, n)};
   const DemParameters& params = solver.parameters();
-  const PairState<memory_space> pairs = solver.pair_state();
   const VanDerWaals vdw = params.vdw;
   const bool pair_cohesion = pairs.vdw_force.extent(0) == static_cast<std::size_t>(pairs.num_pairs);
   const bool wall_cohesion = params.wall_cohesion && vdw.hamaker > 0 && vdw.h_max > 0;
@@ -42,21 +58,14 @@ ParticleForceParts<typename ExecSpace::memory_space> particle_force_parts(const 
   const auto external = solver.external_force();
   const auto contact = out.contact;
   const auto cohesion = out.cohesion;
-  const auto neighbours = out.cohesive_neighbours;
   Kokkos::parallel_for(
       "dem::force_parts", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const int i) {
         const Shape& s = table(shape(i));
         Vec3 from_vdw{};
-        int held = 0;
-        for (int p = pairs.offsets(i); p < pairs.offsets(i + 1); ++p) {
-          if (pair_cohesion) from_vdw += load3(pairs.vdw_force, p);
-          held += pairs.cohesive(p);
-        }
-        for (int k = pairs.reverse_offsets(i); k < pairs.reverse_offsets(i + 1); ++k) {
-          const int p = pairs.reverse_pair(k);
-          if (pair_cohesion) from_vdw -= load3(pairs.vdw_force, p);
-          held += pairs.cohesive(p);
-        }
+        for (int p = pairs.offsets(i); pair_cohesion && p < pairs.offsets(i + 1); ++p)
+          from_vdw += load3(pairs.vdw_force, p);
+        for (int k = pairs.reverse_offsets(i); pair_cohesion && k < pairs.reverse_offsets(i + 1); ++k)
+          from_vdw -= load3(pairs.vdw_force, pairs.reverse_pair(k));
         // The walls' attraction is a function of the position alone (no history): the same
         // law, reach and geometry as the force evaluation's wall loop.
         const Vec3 c = load3(x, i);
@@ -70,7 +79,6 @@ ParticleForceParts<typename ExecSpace::memory_space> particle_force_parts(const 
         }
         store3(cohesion, i, from_vdw);
         store3(contact, i, load3(f, i) - s.mass * g - load3(external, i) - from_vdw);
-        neighbours(i) = held;
       });
   return out;
 }
@@ -78,8 +86,7 @@ ParticleForceParts<typename ExecSpace::memory_space> particle_force_parts(const 
 // Particles touching nobody that hold a neighbour by cohesion alone (the seed's Fig. 8 members).
 template <class ExecSpace>
 int count_cohesion_only(const Kokkos::View<int*, typename ExecSpace::memory_space>& coordination,
-                        const ParticleForceParts<typename ExecSpace::memory_space>& parts) {
-  const auto held = parts.cohesive_neighbours;
+                        const Kokkos::View<int*, typename ExecSpace::memory_space>& held) {
   int count = 0;
   Kokkos::parallel_reduce(
       "structure::cohesion_only", Kokkos::RangePolicy<ExecSpace>(0, static_cast<int>(held.extent(0))),
