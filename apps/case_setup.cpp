@@ -35,7 +35,7 @@ CouplingSettings coupling_for(const CaseConfig& c, const DemParameters& p) {
 
 }  // namespace
 
-PreparedCase prepare_case(const CaseConfig& c) {
+PreparedCase prepare_case_settings(const CaseConfig& c) {
   PreparedCase pc;
   pc.shapes = c.derived.shapes;
   double d_max = 0;
@@ -60,7 +60,13 @@ PreparedCase prepare_case(const CaseConfig& c) {
   p.wall_cohesion = c.cohesion.walls;
   p.dt = c.derived.dt;
   pc.bounds = c.derived.time_step;
+  if (c.gas.enabled) pc.coupling = coupling_for(c, p);
+  return pc;
+}
 
+PreparedCase prepare_case(const CaseConfig& c) {
+  PreparedCase pc = prepare_case_settings(c);
+  const DemParameters& p = pc.params;
   InsertionRequest req;
   req.shapes = pc.shapes;
   req.counts = pc.counts;
@@ -71,7 +77,6 @@ PreparedCase prepare_case(const CaseConfig& c) {
   req.max_attempts_per_particle = c.insertion.max_attempts_per_particle;
   req.seed = c.seed;
   pc.insertion = insert_particles(req);
-  if (c.gas.enabled) pc.coupling = coupling_for(c, p);
   return pc;
 }
 

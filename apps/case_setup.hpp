@@ -27,6 +27,8 @@ struct PreparedCase {
 // gas step), and the inserted particles. Insertion failures (std::runtime_error) name the setting
 // to change.
 PreparedCase prepare_case(const CaseConfig& config);
+// The same without the insertion (for a state that comes from elsewhere: a tiled bed).
+PreparedCase prepare_case_settings(const CaseConfig& config);
 
 template <class MemorySpace>
 ParticleState<MemorySpace> upload_particles(const InsertionResult& insertion) {

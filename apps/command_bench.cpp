@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "apps/case_setup.hpp"
@@ -17,6 +18,7 @@
 #include "coupling/coupled_step.hpp"
 #include "io/checkpoint.hpp"
 #include "io/case_file.hpp"
+#include "kernels/setup/periodic_tiling.hpp"
 
 namespace fluidize::cli {
 
@@ -24,13 +26,14 @@ namespace {
 
 using Space = Kokkos::DefaultExecutionSpace;
 
-// The seed's bed: 60 x 6 x 480 d_p, periodic in the thickness, Table 2 material.
-CaseConfig bench_case(const BenchOptions& o, double alpha) {
+// The seed's bed: 60 x 6 x 480 d_p, periodic in the thickness, Table 2 material; `copies` of it
+// side by side along the thickness (each with its own column of gas cells).
+CaseConfig bench_case(const BenchOptions& o, double alpha, int copies = 1) {
   CaseConfig c;
   c.name = "bench";
   c.seed = 2016;
   ParticleKindConfig k;
-  k.count = o.particles;
+  k.count = o.particles * copies;
   k.diameter = o.diameter;
   k.aspect_ratio = alpha;
   k.density = 1349.5;
@@ -39,7 +42,7 @@ CaseConfig bench_case(const BenchOptions& o, double alpha) {
   c.material.hamaker_constant = o.hamaker;
   const double d = o.diameter;
   c.domain.width = 60 * d;
-  c.domain.thickness = 6 * d;
+  c.domain.thickness = 6 * d * copies;
   c.domain.height = 480 * d;
   // A dense random fill (solid fraction ~0.28) just above the floor, so the bed forms quickly.
   const double volume = o.particles * pi / 6 * d * d * d;
@@ -51,13 +54,27 @@ CaseConfig bench_case(const BenchOptions& o, double alpha) {
   if (o.gas_velocity > 0) {  // the seed's gas grid: 20 x 160 cells of 3 d_p, one across the thickness
     c.gas.enabled = true;
     c.gas.cells_x = 20;
-    c.gas.cells_y = 1;
+    c.gas.cells_y = copies;
     c.gas.cells_z = 160;
     c.gas.superficial_velocity = o.gas_velocity;
     c.gas.dem_steps_per_gas_step = o.dem_steps_per_gas_step;
   }
   complete_case(c, "bench");
   return c;
+}
+
+// The settled bed tiled `copies` times along its periodic thickness: a bed of copies x the
+// particles without pouring one.
+std::unique_ptr<DemSolver<Space>> tiled_bed(const BenchOptions& o, double alpha, const DemSolver<Space>& bed,
+                                            PreparedCase& pc) {
+  pc = prepare_case_settings(bench_case(o, alpha, o.tile_y));
+  const DemHostState state = tile_along_y(bed.export_state(), 6 * o.diameter, o.tile_y);
+  InsertionResult sized;
+  sized.particles.resize(state.id.size());
+  auto solver = std::make_unique<DemSolver<Space>>(pc.params, pc.shapes, upload_particles<Space::memory_space>(sized));
+  solver->restart_from(state);
+  solver->rebuild_pairs_if_needed(true);
+  return solver;
 }
 
 }  // namespace
@@ -82,28 +99,33 @@ int run_bench(const BenchOptions& o) {
       std::cerr << "fluidize bench: " << e.what() << "\n";
       return exit_usage;
     }
-    DemSolver<Space> solver(pc.params, pc.shapes, upload_particles<Space::memory_space>(pc.insertion));
-    std::ostringstream name;
-    name << "bed-alpha-" << alpha << "-n" << o.particles << "-d" << o.diameter << "-A" << o.hamaker << ".h5";
-    const fs::path bed = fs::path(o.bed_dir) / name.str();
-    if (fs::exists(bed)) {
-      solver.restart_from(from_checkpoint(read_checkpoint(bed.string())));
-      // A restart keeps the checkpoint's particle order (so that it continues bitwise); a bed
-      // cached by an older build may predate the cell order: sort it now, as a list build would.
-      solver.rebuild_pairs_if_needed(true);
-    } else {
-      std::fprintf(stderr, "bench: pouring the alpha = %g bed for %g s (once; cached in %s)\n", alpha, o.settle_time,
-                   bed.string().c_str());
-      solver.initialize();
-      const long long steps = std::llround(o.settle_time / pc.params.dt);
-      Kokkos::Timer t;
-      for (long long s = 1; s <= steps; ++s) {
-        solver.step();
-        if (s % 5000 == 0)
-          std::fprintf(stderr, "bench: alpha %g step %lld/%lld, %.0f s\n", alpha, s, steps, t.seconds());
+    auto bed_solver = std::make_unique<DemSolver<Space>>(pc.params, pc.shapes, upload_particles<Space::memory_space>(pc.insertion));
+    {
+      DemSolver<Space>& solver = *bed_solver;
+      std::ostringstream name;
+      name << "bed-alpha-" << alpha << "-n" << o.particles << "-d" << o.diameter << "-A" << o.hamaker << ".h5";
+      const fs::path bed = fs::path(o.bed_dir) / name.str();
+      if (fs::exists(bed)) {
+        solver.restart_from(from_checkpoint(read_checkpoint(bed.string())));
+        // A restart keeps the checkpoint's particle order (so that it continues bitwise); a bed
+        // cached by an older build may predate the cell order: sort it now, as a list build would.
+        solver.rebuild_pairs_if_needed(true);
+      } else {
+        std::fprintf(stderr, "bench: pouring the alpha = %g bed for %g s (once; cached in %s)\n", alpha, o.settle_time,
+                     bed.string().c_str());
+        solver.initialize();
+        const long long steps = std::llround(o.settle_time / pc.params.dt);
+        Kokkos::Timer t;
+        for (long long s = 1; s <= steps; ++s) {
+          solver.step();
+          if (s % 5000 == 0)
+            std::fprintf(stderr, "bench: alpha %g step %lld/%lld, %.0f s\n", alpha, s, steps, t.seconds());
+        }
+        write_checkpoint(bed.string(), to_checkpoint(solver.export_state()));
       }
-      write_checkpoint(bed.string(), to_checkpoint(solver.export_state()));
     }
+    if (o.tile_y > 1) bed_solver = tiled_bed(o, alpha, *bed_solver, pc);
+    DemSolver<Space>& solver = *bed_solver;
     if (gas) {
       // Coupled steps on the settled bed: the gas comes on, a warm-up of a few gas steps, then
       // the measured steps with the time split between the DEM and the gas with its coupling.

@@ -43,6 +43,10 @@ void register_commands(CLI::App& app, Commands& commands) {
   commands.bench->add_option("--gas-velocity", b.gas_velocity,
                              "Superficial gas velocity [m/s]: > 0 measures coupled CFD-DEM steps (seed grid 20 x 160)")
       ->check(CLI::Range(0.0, 100.0));
+  commands.bench->add_option("--tile-y", b.tile_y,
+                             "Repeat the settled bed this many times along its periodic thickness (a bed of that many "
+                             "times the particles, e.g. --particles 18000 --tile-y 56 for a million)")
+      ->check(CLI::Range(1, 10000));
   commands.bench->add_option("--dem-steps-per-gas-step", b.dem_steps_per_gas_step, "DEM steps per gas step")
       ->check(CLI::Range(1, 10000));
 
@@ -75,6 +79,18 @@ void register_commands(CLI::App& app, Commands& commands) {
   commands.render->add_option("--vmax", d.vmax, "Upper end of the colour scale")->each([&d](const std::string&) {
     d.has_vmax = true;
   });
+
+  commands.forces = app.add_subcommand(
+      "forces", "Evaluate the forces and torques of a checkpoint's state once; compare with another build's evaluation");
+  ForcesOptions& f = commands.forces_options;
+  commands.forces->add_option("case", f.case_path, "Case file the checkpoint was written for")->required()->check(CLI::ExistingFile);
+  commands.forces->add_option("checkpoint", f.checkpoint_path, "Checkpoint with the state")->required()->check(CLI::ExistingFile);
+  commands.forces->add_option("-o,--output", f.output_path, "Checkpoint to write, its forces and torques this evaluation's")
+      ->required();
+  commands.forces->add_option("--compare", f.compare_path, "Another evaluation of the same state (this command's output)")
+      ->check(CLI::ExistingFile);
+  commands.forces->add_option("--tolerance", f.tolerance, "Largest |difference| / rms of the reference's, forces and torques")
+      ->check(CLI::Range(0.0, 1.0));
 
   commands.vdw = app.add_subcommand("vdw", "The seed's cohesion figures (Fig. 1c, Fig. 7) as CSV and plots");
   VdwOptions& w = commands.vdw_options;
@@ -122,6 +138,7 @@ int run_selected(CLI::App& app, Commands& commands, int& kokkos_argc, char** kok
     if (commands.vdw->parsed()) return run_vdw(commands.vdw_options);
     if (commands.experiment->parsed()) return run_experiment(commands.experiment_options);
     if (commands.render->parsed()) return run_render(commands.render_options);
+    if (commands.forces->parsed()) return run_forces(commands.forces_options);
   } catch (const std::exception& e) {
     std::cerr << "fluidize: error: " << e.what() << "\n";
     return exit_failure;

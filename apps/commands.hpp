@@ -19,6 +19,7 @@ struct BenchOptions {
   std::string bed_dir = "bench-beds";
   double gas_velocity = 0;          // > 0: coupled CFD-DEM steps on the seed's gas grid
   int dem_steps_per_gas_step = 50;
+  int tile_y = 1;                   // the settled bed repeated along its periodic thickness
 };
 
 struct VdwOptions {
@@ -36,6 +37,14 @@ struct ExperimentOptions {
   bool packing_only = false;  // pour the packing and stop
   bool collect = false;       // only rebuild the results from the finished points
   bool no_plot = false;       // no PNG figures
+};
+
+struct ForcesOptions {
+  std::string case_path;
+  std::string checkpoint_path;
+  std::string output_path;
+  std::string compare_path;  // another evaluation of the same state, or empty
+  double tolerance = 1e-9;   // max |difference| / rms of the reference, forces and torques
 };
 
 struct RenderOptions {
@@ -59,6 +68,8 @@ struct Commands {
   ExperimentOptions experiment_options;
   CLI::App* render = nullptr;
   RenderOptions render_options;
+  CLI::App* forces = nullptr;
+  ForcesOptions forces_options;
 };
 
 void register_commands(CLI::App& app, Commands& commands);
@@ -74,5 +85,6 @@ int run_bench(const BenchOptions& options);
 int run_vdw(const VdwOptions& options);
 int run_experiment(const ExperimentOptions& options);
 int run_render(const RenderOptions& options);
+int run_forces(const ForcesOptions& options);
 
 }  // namespace fluidize::cli

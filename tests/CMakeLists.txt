@@ -16,6 +16,7 @@ fluidize_add_test(test_dem_cohesion SOURCES test_dem_cohesion.cpp LIBS fluidize_
 fluidize_add_test(test_bed_structure SOURCES test_bed_structure.cpp LIBS fluidize_dem)
 fluidize_add_test(test_vdw_figures SOURCES test_vdw_figures.cpp ${PROJECT_SOURCE_DIR}/apps/vdw_figures.cpp LIBS fluidize_kernels)
 fluidize_add_test(test_packing_setup SOURCES test_packing_setup.cpp LIBS fluidize_dem)
+fluidize_add_test(test_periodic_tiling SOURCES test_periodic_tiling.cpp LIBS fluidize_dem)
 fluidize_add_test(test_drag_laws SOURCES test_drag_laws.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_gas_column SOURCES test_gas_column.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_k_epsilon SOURCES test_k_epsilon.cpp LIBS fluidize_fluid)
@@ -137,6 +138,16 @@ add_test(NAME cli_bench_small_bed COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE
          -DEXPECT_RC=0
          "-DEXPECT_TEXT=\\| 2.5 \\| 200 \\| [0-9]+ \\| [0-9.]+ \\| [0-9]+ \\| [0-9.]+ M \\| [0-9]+ % \\| [0-9]+ % \\| [0-9]+ % \\| [0-9]+ % \\| [1-9][0-9]* % \\|"
          -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
+# A bed tiled along its periodic thickness (--tile-y): three copies of the 200, DEM alone and
+# coupled (one column of gas cells per copy).
+add_test(NAME cli_bench_tiled_bed COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
+         "-DARGS=bench;--particles;200;--steps;20;--settle-time;0.02;--alpha;2.5;--tile-y;3;--bed-dir;${CMAKE_CURRENT_BINARY_DIR}/cli_bench_tiled_beds"
+         -DEXPECT_RC=0 "-DEXPECT_TEXT=\\| 2.5 \\| 600 \\| [0-9]+ \\| [0-9.]+ \\| [0-9]+ \\| [0-9.]+ M \\|"
+         -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
+add_test(NAME cli_bench_tiled_bed_coupled COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
+         "-DARGS=bench;--particles;200;--steps;40;--settle-time;0.02;--alpha;2.5;--tile-y;2;--gas-velocity;0.5;--dem-steps-per-gas-step;10;--bed-dir;${CMAKE_CURRENT_BINARY_DIR}/cli_bench_tiled_beds_coupled"
+         -DEXPECT_RC=0 "-DEXPECT_TEXT=\\| 2.5 \\| 400 \\| [0-9]+ \\| 0.5 \\| 10 \\|"
+         -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
 # The coarse-bed acceptance of the gas coupling: below U_mf the fixed bed follows the drag law's
 # fixed-bed curve, above it the pressure drop carries the buoyant weight less what the floor and
 # walls carry, and the particles' momentum balance closes. CI runs the short bed (3000 spheres,
@@ -174,6 +185,8 @@ function(add_cli_script_test name script)
   add_test(NAME ${name} COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}" $<TARGET_FILE:fluidize> ${ARGN}
                                      ${CMAKE_CURRENT_BINARY_DIR}/${name})
 endfunction()
+add_cli_script_test(cli_forces_compare forces_compare.sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-cohesive-packing.yaml
+                    ${_tiny})
 add_cli_script_test(cli_run_one_run_per_directory one_run_per_directory.sh ${_tiny}
                     ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-cohesive-packing.yaml)
 add_cli_script_test(cli_run_full_disk full_disk.sh ${_tiny})
