@@ -3,7 +3,9 @@
 #
 #   FLUIDIZE_KOKKOS_BACKEND = openmp (default) | serial | cuda
 #   FLUIDIZE_KOKKOS_SOURCE  = a Kokkos release's source tarball (kokkos-4.6.01.tar.xz, ...) to
-#                             build instead of Debian's 3.4.01 (openmp or serial)
+#                             build instead of Debian's 3.4.01
+#   FLUIDIZE_CUDA_ARCH      = the GPU's compute capability without the dot (90 = H100/H200,
+#                             80 = A100); default: the build machine's first GPU, else 90
 #
 # A user's own Kokkos (Kokkos_DIR, Kokkos_ROOT or CMAKE_PREFIX_PATH) always wins; for a
 # CUDA Kokkos of their own they set CMAKE_CXX_COMPILER themselves, as Kokkos documents.
@@ -30,11 +32,38 @@ foreach(_prefix IN LISTS _fluidize_prefixes)
 endforeach()
 
 set(FLUIDIZE_KOKKOS_SOURCE "" CACHE FILEPATH "A Kokkos release's source tarball to build instead of Debian's 3.4.01")
+
+# The architecture the bundled CUDA Kokkos, and so every kernel, is compiled for. Kernels of an
+# older architecture run on a newer device through their PTX (compiled by the driver at load,
+# slower); a newer one does not run at all.
+if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "cuda" AND NOT DEFINED CACHE{FLUIDIZE_CUDA_ARCH})
+  set(_fluidize_arch 90)
+  set(_fluidize_arch_from "no GPU on this machine: the default, H100/H200")
+  find_program(_fluidize_nvidia_smi nvidia-smi)
+  if(_fluidize_nvidia_smi)
+    execute_process(COMMAND "${_fluidize_nvidia_smi}" --query-gpu=compute_cap --format=csv,noheader
+                    OUTPUT_VARIABLE _smi OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _smi_rc ERROR_QUIET)
+    string(REGEX MATCH "^([0-9]+)\\.([0-9])" _smi_cap "${_smi}")
+    if(_smi_rc EQUAL 0 AND _smi_cap)
+      set(_fluidize_arch "${CMAKE_MATCH_1}${CMAKE_MATCH_2}")
+      set(_fluidize_arch_from "this machine's first GPU")
+    endif()
+  endif()
+  set(FLUIDIZE_CUDA_ARCH "${_fluidize_arch}" CACHE STRING "CUDA compute capability to compile for (90 = H100)")
+  message(STATUS "Fluidize: CUDA architecture sm_${FLUIDIZE_CUDA_ARCH} (${_fluidize_arch_from}; set FLUIDIZE_CUDA_ARCH to change)")
+endif()
+if(DEFINED CACHE{FLUIDIZE_CUDA_ARCH} AND NOT FLUIDIZE_CUDA_ARCH MATCHES "^[1-9][0-9]+$")
+  message(FATAL_ERROR "FLUIDIZE_CUDA_ARCH='${FLUIDIZE_CUDA_ARCH}': expected a compute capability without the dot, e.g. 90 for H100, 80 for A100")
+endif()
+
 if(NOT _fluidize_user_kokkos)
   set(_fluidize_kokkos_build bash "${CMAKE_CURRENT_LIST_DIR}/../scripts/build-kokkos.sh" "${FLUIDIZE_KOKKOS_BACKEND}")
   if(FLUIDIZE_KOKKOS_SOURCE)
     set(_fluidize_kokkos_build bash "${CMAKE_CURRENT_LIST_DIR}/../scripts/build-kokkos-release.sh"
                                "${FLUIDIZE_KOKKOS_BACKEND}" "${FLUIDIZE_KOKKOS_SOURCE}")
+  endif()
+  if(FLUIDIZE_KOKKOS_BACKEND STREQUAL "cuda")
+    list(APPEND _fluidize_kokkos_build "${FLUIDIZE_CUDA_ARCH}")
   endif()
   execute_process(
     COMMAND ${_fluidize_kokkos_build}

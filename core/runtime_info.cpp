@@ -8,6 +8,28 @@
 #include "fluidize_version.hpp"
 
 namespace fluidize {
+namespace {
+
+#if defined(KOKKOS_ENABLE_CUDA)
+// The architecture of the code the device actually runs: its own SASS, or an older one's PTX
+// compiled by the driver (then the kernels lack the newer device's tuning).
+int cuda_kernel_arch() {
+  Kokkos::View<int, Kokkos::CudaSpace> arch("cuda_kernel_arch");
+  Kokkos::parallel_for(
+      "cuda_kernel_arch", Kokkos::RangePolicy<Kokkos::Cuda>(0, 1), KOKKOS_LAMBDA(int) {
+        int compiled = 0;  // the host pass sees the same captures as the device pass
+#if defined(__CUDA_ARCH__)
+        compiled = __CUDA_ARCH__;
+#endif
+        arch() = compiled;
+      });
+  int host = 0;
+  Kokkos::deep_copy(host, arch);
+  return host;
+}
+#endif
+
+}  // namespace
 
 RuntimeInfo query_runtime_info() {
   RuntimeInfo info;
@@ -36,6 +58,10 @@ RuntimeInfo query_runtime_info() {
   std::ostringstream details;
 #if defined(KOKKOS_ENABLE_CUDA)
   Kokkos::Cuda().print_configuration(details, false);
+  info.device_kernel_arch = cuda_kernel_arch();
+#endif
+#if defined(FLUIDIZE_CUDA_FMAD)
+  info.device_fma = true;
 #endif
   info.device_details = details.str();
   return info;
@@ -51,6 +77,10 @@ std::string format_runtime_info(const RuntimeInfo& info) {
   os << "Threads: " << info.concurrency << "\n";
   os << "Host SIMD: " << info.host_simd << "\n";
   os << "Devices: " << (info.device_details.empty() ? std::string("none (host backends only)\n") : info.device_details);
+  if (info.device_kernel_arch > 0) {
+    os << "Device kernels: sm_" << info.device_kernel_arch / 10 << ", multiply-add contraction "
+       << (info.device_fma ? "on (FLUIDIZE_CUDA_FMAD)" : "off") << "\n";
+  }
   return os.str();
 }
 

@@ -15,6 +15,8 @@ struct RuntimeInfo {
   int host_simd_lanes = 1;  // doubles per register in the host kernels' lanes (core/lanes.hpp)
   std::string host_simd;    // e.g. "AVX2, 4 lanes"
   std::string device_details;
+  int device_kernel_arch = 0;  // __CUDA_ARCH__ the device runs (900 = sm_90); 0 without a GPU
+  bool device_fma = false;     // device code may contract multiply-adds (FLUIDIZE_CUDA_FMAD)
 };
 
 // Valid only between Kokkos::initialize and Kokkos::finalize.

@@ -4,21 +4,26 @@
 # version and backend, so later builds skip it. The project's default stays Debian's 3.4.01;
 # this one is chosen with -DFLUIDIZE_KOKKOS_SOURCE=TARBALL (scripts/test-kokkos4.sh does).
 #
-#   scripts/build-kokkos-release.sh openmp|serial TARBALL     prints the install prefix on stdout
+#   scripts/build-kokkos-release.sh openmp|serial TARBALL      prints the install prefix on stdout
+#   scripts/build-kokkos-release.sh cuda TARBALL [ARCH]        ARCH: compute capability, 90 default
 #
 # openmp is the OpenMP backend alone (the project's kernels and tests are then built once, for
-# it); serial the Serial backend. CUDA with a 4.x release is not built here yet.
+# it); serial the Serial backend; cuda the CUDA backend on a Serial host.
 set -euo pipefail
 
 backend=${1:-openmp}
-tarball=${2:?usage: build-kokkos-release.sh openmp|serial TARBALL}
+tarball=${2:?usage: build-kokkos-release.sh openmp|serial|cuda TARBALL [ARCH]}
+arch=${3:-90}
 log() { echo "build-kokkos-release: $*" >&2; }
+source "$(dirname "$0")/kokkos-cuda.sh"
 [[ -f "$tarball" ]] || { log "no Kokkos source tarball at '$tarball'"; exit 1; }
 name=$(basename "$tarball")
 version=$(sed -n 's/^kokkos-\([0-9][0-9.]*[0-9]\)\.tar\.\(gz\|xz\)$/\1/p' <<<"$name")
 [[ -n "$version" ]] || { log "'$name' is not named kokkos-X.Y.ZZ.tar.gz or .tar.xz"; exit 1; }
 cache=${FLUIDIZE_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/fluidize}
-prefix="$cache/kokkos-$version-$backend"
+flavour=$backend
+[[ "$backend" != cuda ]] || flavour="cuda-sm$arch"
+prefix="$cache/kokkos-$version-$flavour"
 
 if [[ -f "$prefix/lib/cmake/Kokkos/KokkosConfig.cmake" ]]; then
   echo "$prefix"
@@ -30,7 +35,12 @@ cmake_args=(-DCMAKE_CXX_STANDARD=17 -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_P
 case "$backend" in
   openmp) cmake_args+=(-DKokkos_ENABLE_OPENMP=ON -DKokkos_ENABLE_SERIAL=OFF) ;;
   serial) cmake_args+=(-DKokkos_ENABLE_SERIAL=ON) ;;
-  *) log "backend '$backend': openmp or serial (CUDA with a Kokkos release: not yet)"; exit 2 ;;
+  cuda)
+    arch_option=$(kokkos_cuda_arch_option "${version%%.*}" "$arch") || exit 2
+    cmake_args+=(-DKokkos_ENABLE_SERIAL=ON -DKokkos_ENABLE_CUDA=ON "-DKokkos_ARCH_$arch_option=ON")
+    export PATH=/usr/local/cuda/bin:$PATH
+    ;;
+  *) log "backend '$backend': openmp, serial or cuda"; exit 2 ;;
 esac
 
 src="$cache/src/kokkos-$version"
@@ -42,7 +52,13 @@ if [[ ! -f "$src/CMakeLists.txt" ]]; then
   [[ -n "$inner" ]] || { log "no CMakeLists.txt in $tarball"; exit 1; }
   tmp="$src.tmp" && mv "$inner" "$tmp" && rm -rf "$src" && mv "$tmp" "$src"
 fi
+if [[ "$backend" == cuda ]]; then
+  # Kokkos 4's CMake compiles CUDA through its nvcc_wrapper; 4.6.01 predates CUDA 13.
+  cmake_args+=(-DCMAKE_CXX_COMPILER="$src/bin/nvcc_wrapper")
+  set_wrapper_default_arch "$src/bin/nvcc_wrapper" "$arch" || exit 1
+  patch_kokkos4_for_cuda13 "$src" || exit 1
+fi
 source "$(dirname "$0")/kokkos-install.sh"
-install_kokkos "$src" "$prefix" "kokkos-$version-$backend" "$version ($backend)" "${cmake_args[@]}" || exit 1
+install_kokkos "$src" "$prefix" "kokkos-$version-$flavour" "$version ($flavour)" "${cmake_args[@]}" || exit 1
 rm -rf "$src"
 echo "$prefix"
