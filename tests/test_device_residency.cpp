@@ -1,0 +1,153 @@
+// What the DEM step asks of the Kokkos runtime, counted through Kokkos' profiling hooks
+// (Kokkos::Tools callbacks): allocations, deallocations, kernel launches, copies and (Kokkos 4;
+// 3.4 calls no fence hook) fences per step without a pair-list rebuild and per rebuild. A step
+// without a rebuild allocates nothing and copies nothing; the rebuild's counts are held to what
+// the code reaches today, so that they can only fall (issue: a rebuild on persistent buffers).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include "core/time_step.hpp"
+#include "kernels/dem_solver.hpp"
+#include "kernels/setup/particle_insertion.hpp"
+#include "tests/test_harness.hpp"
+
+namespace {
+
+using namespace fluidize;
+using Solver = DemSolver<TestExecSpace>;
+
+struct RuntimeCounts {
+  long allocations = 0, deallocations = 0, kernels = 0, copies = 0, copies_to_host = 0, fences = 0;
+};
+RuntimeCounts counts;
+
+void on_allocate(Kokkos::Tools::SpaceHandle, const char*, const void*, uint64_t) { ++counts.allocations; }
+void on_deallocate(Kokkos::Tools::SpaceHandle, const char*, const void*, uint64_t) { ++counts.deallocations; }
+void on_kernel(const char*, uint32_t, uint64_t*) { ++counts.kernels; }
+void on_copy(Kokkos::Tools::SpaceHandle dst, const char*, const void*, Kokkos::Tools::SpaceHandle, const char*,
+             const void*, uint64_t) {
+  ++counts.copies;
+  if (std::strcmp(dst.name, "Host") == 0) ++counts.copies_to_host;
+}
+
+void on_fence(const char*, uint32_t, uint64_t*) { ++counts.fences; }
+
+// Counts while alive.
+struct Counting {
+  Counting() {
+    counts = {};
+    namespace kt = Kokkos::Tools::Experimental;
+    kt::set_allocate_data_callback(on_allocate);
+    kt::set_deallocate_data_callback(on_deallocate);
+    kt::set_begin_parallel_for_callback(on_kernel);
+    kt::set_begin_parallel_reduce_callback(on_kernel);
+    kt::set_begin_parallel_scan_callback(on_kernel);
+    kt::set_begin_deep_copy_callback(on_copy);
+    kt::set_begin_fence_callback(on_fence);
+  }
+  ~Counting() {
+    namespace kt = Kokkos::Tools::Experimental;
+    kt::set_allocate_data_callback(nullptr);
+    kt::set_deallocate_data_callback(nullptr);
+    kt::set_begin_parallel_for_callback(nullptr);
+    kt::set_begin_parallel_reduce_callback(nullptr);
+    kt::set_begin_parallel_scan_callback(nullptr);
+    kt::set_begin_deep_copy_callback(nullptr);
+    kt::set_begin_fence_callback(nullptr);
+  }
+};
+
+constexpr double d = 50e-6;
+
+std::unique_ptr<Solver> cohesive_bed() {
+  const std::vector<Shape> shapes{make_spheroid(d, 2.5, 1349.5), make_spheroid(d, 1.0, 1349.5)};
+  DemParameters p;
+  p.box.lo = {0, 0, 0};
+  p.box.hi = {12 * d, 6 * d, 60 * d};
+  p.box.periodic_y = true;
+  p.dt = 0.2 * time_step_bounds(shapes, p.material, 0.3).critical_time;
+  p.skin = 0.1 * d;
+  p.vdw.hamaker = 2.1e-21;
+  p.vdw.h_min = 4e-10;
+  p.vdw.h_max = 0.05 * d;
+  InsertionRequest req;
+  req.shapes = shapes;
+  req.counts = {120, 80};
+  req.box = p.box;
+  req.region_bottom = 1.5 * d;
+  req.region_top = 30 * d;
+  req.initial_speed = 0.2;
+  req.seed = 5;
+  const InsertionResult ins = insert_particles(req);
+  ParticleState<TestMemSpace> state(static_cast<int>(ins.particles.size()));
+  auto shape = Kokkos::create_mirror_view(state.shape);
+  auto id = Kokkos::create_mirror_view(state.id);
+  auto x = Kokkos::create_mirror_view(state.position);
+  auto v = Kokkos::create_mirror_view(state.velocity);
+  auto q = Kokkos::create_mirror_view(state.quaternion);
+  for (int i = 0; i < state.size(); ++i) {
+    id(i) = i;
+    shape(i) = ins.particles[i].shape;
+    store3(x, i, ins.particles[i].position);
+    store3(v, i, ins.particles[i].velocity);
+    store_quat(q, i, ins.particles[i].orientation);
+  }
+  Kokkos::deep_copy(state.id, id);
+  Kokkos::deep_copy(state.shape, shape);
+  Kokkos::deep_copy(state.position, x);
+  Kokkos::deep_copy(state.velocity, v);
+  Kokkos::deep_copy(state.quaternion, q);
+  auto solver = std::make_unique<Solver>(p, shapes, state);
+  solver->initialize();
+  for (int k = 0; k < 300; ++k) solver->step();
+  return solver;
+}
+
+TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
+  auto solver = cohesive_bed();
+  RuntimeCounts plain{}, rebuild{};
+  int plain_steps = 0, rebuild_steps = 0;
+  for (int k = 0; k < 400 && (plain_steps < 20 || rebuild_steps < 3); ++k) {
+    const int builds = solver->list_builds();
+    RuntimeCounts c;
+    {
+      Counting counting;
+      solver->step();
+      c = counts;
+    }
+    RuntimeCounts& into = solver->list_builds() == builds ? plain : rebuild;
+    (solver->list_builds() == builds ? plain_steps : rebuild_steps)++;
+    into.allocations += c.allocations;
+    into.deallocations += c.deallocations;
+    into.kernels += c.kernels;
+    into.copies += c.copies;
+    into.copies_to_host += c.copies_to_host;
+    into.fences += c.fences;
+  }
+  ASSERT_GE(plain_steps, 20);
+  ASSERT_GE(rebuild_steps, 3);
+  auto report = [](const char* what, const RuntimeCounts& c, int steps) {
+    std::printf("%s (%d steps): %.1f allocations, %.1f deallocations, %.1f kernels, %.1f copies (%.1f to the host), "
+                "%.1f fences\n",
+                what, steps, double(c.allocations) / steps, double(c.deallocations) / steps, double(c.kernels) / steps,
+                double(c.copies) / steps, double(c.copies_to_host) / steps, double(c.fences) / steps);
+  };
+  report("per step without a rebuild", plain, plain_steps);
+  report("per step with a rebuild", rebuild, rebuild_steps);
+  EXPECT_EQ(plain.allocations, 0);
+  EXPECT_EQ(plain.deallocations, 0);
+  EXPECT_EQ(plain.copies, 0);
+  // Kick and drift, the skin test, the pair forces, the gather.
+  EXPECT_LE(plain.kernels, 4 * plain_steps);
+  // Measured 2026-12-24 (Kokkos 3.4.01, OpenMP): 41 allocations and frees, 59 kernels, 17 copies
+  // to the host per rebuild (two cell binnings, a reorder field by field, pair arrays anew).
+  EXPECT_LE(rebuild.allocations, 41 * rebuild_steps);
+  EXPECT_EQ(rebuild.allocations, rebuild.deallocations) << "nothing kept past the rebuild but the new list";
+  EXPECT_LE(rebuild.kernels, 59 * rebuild_steps);
+  EXPECT_LE(rebuild.copies_to_host, 17 * rebuild_steps);
+}
+
+}  // namespace
