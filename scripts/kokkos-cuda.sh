@@ -19,7 +19,7 @@ kokkos_cuda_arch_option() {
   esac
   if [[ -z "$name" ]]; then
     echo "FLUIDIZE_CUDA_ARCH=$arch: Kokkos $major.x here builds 75 80 86 90$(
-      [[ $major -ge 4 ]] && echo ' 87 89 100 120'); a newer device runs the nearest lower one's PTX" >&2
+      [[ $major -ge 4 ]] && echo ' 87 89 100 120'); for another GPU give the nearest lower one (the driver compiles its PTX at load)" >&2
     return 1
   fi
   echo "$name"

@@ -225,5 +225,5 @@ add_test(NAME cli_run_overlap_guard COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FI
 # restart and output code they drive is also driven by the shorter cli_* tests it does run.
 set_property(TEST cli_run_kill_and_restart_loop cli_experiment_grid cli_experiment_resume cli_structure_outputs
                   cli_gas_sweep_hold_run_identical_restart cli_gas_sweep_hold_run_identical_threads
-                  cli_gas_hold_run_identical_restart cli_gas_hold_run_identical_threads
+                  cli_gas_hold_run_identical_restart cli_gas_hold_run_identical_threads cli_bench_tiled_bed_coupled
              APPEND PROPERTY LABELS long_cli)
