@@ -148,6 +148,12 @@ TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
   EXPECT_EQ(rebuild.allocations, rebuild.deallocations) << "nothing kept past the rebuild but the new list";
   EXPECT_LE(rebuild.kernels, 59 * rebuild_steps);
   EXPECT_LE(rebuild.copies_to_host, 17 * rebuild_steps);
+#if KOKKOS_VERSION >= 40000
+  // Measured with Kokkos 4.6.01 (OpenMP): 10 fences per plain step (one per phase timer, the
+  // reductions read back to the host), 186 per rebuild.
+  EXPECT_LE(plain.fences, 10 * plain_steps);
+  EXPECT_LE(rebuild.fences, 186 * rebuild_steps);
+#endif
 }
 
 }  // namespace
