@@ -150,6 +150,7 @@ int run_bench(const BenchOptions& o) {
     // Warm up (first-touch, list build), then measure.
     for (int s = 0; s < 50; ++s) solver.step();
     const DemDiagnostics d = solver.diagnostics();
+    solver.set_phase_timing(true);  // the split below (off by default on a GPU: its fences cost)
     solver.reset_timers();
     Kokkos::fence();
     Kokkos::Timer timer;

@@ -69,7 +69,8 @@ JsonObject run_summary(const RunSummaryInput& in, const RunEnd& end) {
   summary.set("diagnostics", dj);
   const StepTimers& t = in.solver.timers();
   JsonObject tj;
-  tj.set("broad_phase_s", t.broad_phase)
+  tj.set("phase_timing", t.enabled)  // off on device backends: the phases below are then 0
+      .set("broad_phase_s", t.broad_phase)
       .set("narrow_phase_s", t.narrow_phase)
       .set("forces_s", t.forces)
       .set("integration_s", t.integration)

@@ -48,6 +48,7 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
       closed_form_spheres_(all_spheres(shapes) && !(params.vdw.hamaker > 0 && params.vdw.h_max > 0)) {
   if (!(params.dt > 0)) throw std::invalid_argument("DEM time step must be positive");
   if (!(params.skin > 0)) throw std::invalid_argument("Verlet skin must be positive");
+  timers_.enabled = Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible;
   const int n = particles_.size();
   bounding_radius_ = View<double*>("bounding_radius", n);
   sweep_radius_ = View<double*>("sweep_radius", n);
@@ -58,6 +59,8 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
   wall_force_z_ = View<double* [2]>("wall_force_z", n);
   coordination_ = View<int*>("coordination", n);
   external_force_ = View<double* [3]>("external_force", n);
+  solve_flag_totals_ = View<long long[2]>("solve_flag_totals");
+  step_solve_flags_ = View<long long>("step_solve_flags");
   shape_A_ = View<double* [6]>("shape_A", n);
   shape_Q_ = View<double* [6]>("shape_Q", n);
   angular_velocity_ = View<double* [3]>("angular_velocity", n);
@@ -170,7 +173,7 @@ void DemSolver<ExecSpace>::step() {
 // rotation, and the frames the force evaluation reads, in one pass over the particles.
 template <class ExecSpace>
 void DemSolver<ExecSpace>::kick_and_drift() {
-  PhaseTimer<ExecSpace> t(timers_.integration);
+  PhaseTimer<ExecSpace> t(timers_, timers_.integration);
   KickAndDrift<memory_space> kernel;
   kernel.dt = params_.dt;
   kernel.half_dt = 0.5 * params_.dt;
@@ -201,7 +204,7 @@ void DemSolver<ExecSpace>::kick_and_drift() {
 
 template <class ExecSpace>
 void DemSolver<ExecSpace>::rebuild_pairs_if_needed(bool force_rebuild) {
-  PhaseTimer<ExecSpace> t(timers_.broad_phase);
+  PhaseTimer<ExecSpace> t(timers_, timers_.broad_phase);
   // Either way the list's sweeps are then this step's (zero after a build).
   sweeps_current_ = true;
   if (!force_rebuild && list_.num_particles() == particles_.size() &&
@@ -298,7 +301,7 @@ void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions,
 
 template <class ExecSpace>
 void DemSolver<ExecSpace>::compute_pair_forces() {
-  PhaseTimer<ExecSpace> t(timers_.narrow_phase);
+  PhaseTimer<ExecSpace> t(timers_, timers_.narrow_phase);
   if (closed_form_spheres_)
     compute_sphere_pair_forces();
   else
@@ -388,8 +391,8 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   kernel.apart_test = apart_test();
   sweeps_current_ = false;
   // The reduction counts narrow-phase iteration-cap hits (low 32 bits) and deep overlaps
-  // (high bits) in the same pass.
-  long long packed_flags = 0;
+  // (high bits) in the same pass, into a device scalar: nothing waits for it.
+  const View<long long> packed_flags = step_solve_flags_;
   bool in_lanes = false;
 #if FLUIDIZE_HOST_LANES
   if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible) {
@@ -406,14 +409,24 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
     using Policy = Kokkos::RangePolicy<ExecSpace, OnePair, Kokkos::Schedule<Kokkos::Dynamic>>;
     Kokkos::parallel_reduce("dem::pair_forces", Policy(0, kernel.num_pairs), kernel, packed_flags);
   }
-  iteration_cap_hits_ += packed_flags & 0xffffffffLL;
-  deep_overlaps_ += packed_flags >> 32;
+  const View<long long[2]> totals = solve_flag_totals_;
+  Kokkos::parallel_for(
+      "dem::count_solve_flags", Kokkos::RangePolicy<ExecSpace>(0, 1), KOKKOS_LAMBDA(int) {
+        totals(0) += packed_flags() & 0xffffffffLL;
+        totals(1) += packed_flags() >> 32;
+      });
+}
+
+template <class ExecSpace>
+std::array<long long, 2> DemSolver<ExecSpace>::solve_flag_totals() const {
+  auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solve_flag_totals_);
+  return {host(0), host(1)};
 }
 
 // With finish_kick, each particle's second half kick follows its force sum in the same pass.
 template <class ExecSpace>
 void DemSolver<ExecSpace>::gather_forces_and_walls(bool finish_kick) {
-  PhaseTimer<ExecSpace> t(timers_.forces);
+  PhaseTimer<ExecSpace> t(timers_, timers_.forces);
   const double half_dt = 0.5 * params_.dt;
   const WallSet walls = make_walls(params_.box);
   const Vec3 g = params_.gravity;
@@ -627,8 +640,9 @@ DemDiagnostics DemSolver<ExecSpace>::diagnostics() {
   d.contacts = pairs.contacts;
   d.cohesive_pairs = pairs.cohesive;
   d.max_overlap_ratio = pairs.max_overlap > pt.max_wall_overlap ? pairs.max_overlap : pt.max_wall_overlap;
-  d.iteration_cap_hits = iteration_cap_hits_;
-  d.deep_overlaps = deep_overlaps_;
+  const std::array<long long, 2> flags = solve_flag_totals();
+  d.iteration_cap_hits = flags[0];
+  d.deep_overlaps = flags[1];
   return d;
 }
 

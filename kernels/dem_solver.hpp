@@ -6,6 +6,7 @@
 // Each pair is computed once into a pair buffer and summed per particle without atomics, so the
 // same input gives bitwise the same result on any thread count.
 #include <Kokkos_Core.hpp>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -111,7 +112,13 @@ class DemSolver {
   const ShapeTable<memory_space>& shapes() const { return shapes_; }
   const DemParameters& parameters() const { return params_; }
   const StepTimers& timers() const { return timers_; }
-  void reset_timers() { timers_ = StepTimers{}; }
+  void reset_timers() {
+    const bool enabled = timers_.enabled;
+    timers_ = StepTimers{};
+    timers_.enabled = enabled;
+  }
+  // Phase timing fences after each phase; on by default on host backends, off on devices.
+  void set_phase_timing(bool on) { timers_.enabled = on; }
   int num_candidate_pairs() const { return list_.num_pairs(); }
   // Candidates neither touching nor cohesive that the list proves apart at the latest rebuild
   // check: the spheroid pair kernel's next evaluation leaves them unread (0 for closed-form
@@ -200,8 +207,12 @@ class DemSolver {
   bool sweeps_current_ = false;
   long long step_ = 0;
   double time_ = 0;
-  long long iteration_cap_hits_ = 0;
-  long long deep_overlaps_ = 0;
+  // Narrow-phase iteration-cap hits [0] and deep overlaps [1] since the start, kept on the device
+  // (the pair kernel's reduction lands in step_solve_flags_ and a one-thread kernel adds it), so a
+  // step reads nothing back for them; read at diagnostics and export.
+  View<long long[2]> solve_flag_totals_;
+  View<long long> step_solve_flags_;
+  std::array<long long, 2> solve_flag_totals() const;
   StepTimers timers_;
 };
 

@@ -27,8 +27,9 @@ DemHostState DemSolver<ExecSpace>::export_state() const {
   s.reference_position = to_host_vector(list_.reference_position());
   if (list_.reference_orientation().extent(0) > 0) s.reference_quaternion = to_host_vector(list_.reference_orientation());
   s.wall_history = to_host_vector(wall_history_);
-  s.iteration_cap_hits = iteration_cap_hits_;
-  s.deep_overlaps = deep_overlaps_;
+  const std::array<long long, 2> flags = solve_flag_totals();
+  s.iteration_cap_hits = flags[0];
+  s.deep_overlaps = flags[1];
   s.list_builds = list_.builds();
 
   const auto first = to_host_vector(list_.first);
@@ -135,8 +136,10 @@ void DemSolver<ExecSpace>::restart_from(const DemHostState& s) {
   from_host_vector(pair_touching_, touching, "contact flags");
   step_ = s.step;
   time_ = s.time;
-  iteration_cap_hits_ = s.iteration_cap_hits;
-  deep_overlaps_ = s.deep_overlaps;
+  auto flags = Kokkos::create_mirror_view(solve_flag_totals_);
+  flags(0) = s.iteration_cap_hits;
+  flags(1) = s.deep_overlaps;
+  Kokkos::deep_copy(solve_flag_totals_, flags);
 }
 
 #define FLUIDIZE_INSTANTIATE(Space)                                      \

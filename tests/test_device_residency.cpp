@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 
@@ -33,7 +34,12 @@ void on_copy(Kokkos::Tools::SpaceHandle dst, const char*, const void*, Kokkos::T
   if (std::strcmp(dst.name, "Host") == 0) ++counts.copies_to_host;
 }
 
-void on_fence(const char*, uint32_t, uint64_t*) { ++counts.fences; }
+// Kokkos 4 fences around each callback of a tool that may need it (this one): not the code's own.
+void on_fence(const char* name, uint32_t, uint64_t*) {
+  if (std::strncmp(name, "Kokkos::Tools::", 15) == 0) return;
+  ++counts.fences;
+  if (std::getenv("FLUIDIZE_SHOW_FENCES")) std::printf("fence %s\n", name);
+}
 
 // Counts while alive.
 struct Counting {
@@ -106,20 +112,25 @@ std::unique_ptr<Solver> cohesive_bed() {
   return solver;
 }
 
-TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
-  auto solver = cohesive_bed();
-  RuntimeCounts plain{}, rebuild{};
+struct StepCounts {
+  RuntimeCounts plain, rebuild;
   int plain_steps = 0, rebuild_steps = 0;
-  for (int k = 0; k < 400 && (plain_steps < 20 || rebuild_steps < 3); ++k) {
-    const int builds = solver->list_builds();
+};
+
+// Steps of the bed, counted apart with and without a pair-list rebuild.
+StepCounts count_steps(Solver& solver) {
+  StepCounts out;
+  for (int k = 0; k < 400 && (out.plain_steps < 20 || out.rebuild_steps < 3); ++k) {
+    const int builds = solver.list_builds();
     RuntimeCounts c;
     {
       Counting counting;
-      solver->step();
+      solver.step();
       c = counts;
     }
-    RuntimeCounts& into = solver->list_builds() == builds ? plain : rebuild;
-    (solver->list_builds() == builds ? plain_steps : rebuild_steps)++;
+    const bool rebuilt = solver.list_builds() != builds;
+    RuntimeCounts& into = rebuilt ? out.rebuild : out.plain;
+    (rebuilt ? out.rebuild_steps : out.plain_steps)++;
     into.allocations += c.allocations;
     into.deallocations += c.deallocations;
     into.kernels += c.kernels;
@@ -127,6 +138,31 @@ TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
     into.copies_to_host += c.copies_to_host;
     into.fences += c.fences;
   }
+  return out;
+}
+
+// Without phase timing (the default on a GPU) a step without a rebuild fences once: the skin
+// test's largest displacement, read back so that the host knows whether to rebuild.
+TEST(DeviceResidency, WithoutPhaseTimingAStepFencesOnlyForItsReadBack) {
+  auto solver = cohesive_bed();
+  solver->set_phase_timing(false);
+  solver->reset_timers();
+  const StepCounts c = count_steps(*solver);
+  ASSERT_GE(c.plain_steps, 20);
+  std::printf("without phase timing, per step without a rebuild: %.1f fences, %.1f kernels\n",
+              double(c.plain.fences) / c.plain_steps, double(c.plain.kernels) / c.plain_steps);
+  EXPECT_EQ(solver->timers().total(), 0.0) << "no timing asked, none done";
+#if KOKKOS_VERSION >= 40000
+  EXPECT_EQ(c.plain.fences, c.plain_steps);
+#endif
+}
+
+TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
+  auto solver = cohesive_bed();
+  solver->set_phase_timing(true);
+  const StepCounts counted = count_steps(*solver);
+  const RuntimeCounts &plain = counted.plain, &rebuild = counted.rebuild;
+  const int plain_steps = counted.plain_steps, rebuild_steps = counted.rebuild_steps;
   ASSERT_GE(plain_steps, 20);
   ASSERT_GE(rebuild_steps, 3);
   auto report = [](const char* what, const RuntimeCounts& c, int steps) {
@@ -140,19 +176,19 @@ TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
   EXPECT_EQ(plain.allocations, 0);
   EXPECT_EQ(plain.deallocations, 0);
   EXPECT_EQ(plain.copies, 0);
-  // Kick and drift, the skin test, the pair forces, the gather.
-  EXPECT_LE(plain.kernels, 4 * plain_steps);
-  // Measured 2026-12-24 (Kokkos 3.4.01, OpenMP): 41 allocations and frees, 59 kernels, 17 copies
+  // Kick and drift, the skin test, the pair forces, their solve counters, the gather.
+  EXPECT_LE(plain.kernels, 5 * plain_steps);
+  // Measured 2026-12-24 (Kokkos 3.4.01, OpenMP): 41 allocations and frees, 60 kernels, 17 copies
   // to the host per rebuild (two cell binnings, a reorder field by field, pair arrays anew).
   EXPECT_LE(rebuild.allocations, 41 * rebuild_steps);
   EXPECT_EQ(rebuild.allocations, rebuild.deallocations) << "nothing kept past the rebuild but the new list";
-  EXPECT_LE(rebuild.kernels, 59 * rebuild_steps);
+  EXPECT_LE(rebuild.kernels, 60 * rebuild_steps);
   EXPECT_LE(rebuild.copies_to_host, 17 * rebuild_steps);
 #if KOKKOS_VERSION >= 40000
-  // Measured with Kokkos 4.6.01 (OpenMP): 10 fences per plain step (one per phase timer, the
-  // reductions read back to the host), 186 per rebuild.
-  EXPECT_LE(plain.fences, 10 * plain_steps);
-  EXPECT_LE(rebuild.fences, 186 * rebuild_steps);
+  // Measured with Kokkos 4.6.01 (OpenMP): 5 fences per plain step (one per phase timer and the
+  // skin test's read-back), 126 per rebuild.
+  EXPECT_LE(plain.fences, 5 * plain_steps);
+  EXPECT_LE(rebuild.fences, 126 * rebuild_steps);
 #endif
 }
 
