@@ -223,21 +223,14 @@ void DemSolver<ExecSpace>::rebuild_pairs_if_needed(bool force_rebuild) {
 
 template <class ExecSpace>
 void DemSolver<ExecSpace>::reorder_particles(View<const int*> old_index) {
-  reorder_rows<ExecSpace>(particles_.id, old_index);
-  reorder_rows<ExecSpace>(particles_.shape, old_index);
-  reorder_rows<ExecSpace>(particles_.position, old_index);
-  reorder_rows<ExecSpace>(particles_.velocity, old_index);
-  reorder_rows<ExecSpace>(particles_.quaternion, old_index);
-  reorder_rows<ExecSpace>(particles_.angular_momentum, old_index);
-  reorder_rows<ExecSpace>(particles_.force, old_index);
-  reorder_rows<ExecSpace>(particles_.torque, old_index);
-  reorder_rows<ExecSpace>(wall_history_, old_index);
-  reorder_rows<ExecSpace>(walls_with_history_, old_index);
-  reorder_rows<ExecSpace>(wall_touching_, old_index);
-  reorder_rows<ExecSpace>(wall_overlap_ratio_, old_index);
-  reorder_rows<ExecSpace>(wall_force_z_, old_index);
-  reorder_rows<ExecSpace>(coordination_, old_index);
-  reorder_rows<ExecSpace>(external_force_, old_index);
+  if (!reordered_rows_made_) {
+    reordered_rows_ = make_row_set(particles_.id, particles_.shape, particles_.position, particles_.velocity,
+                                   particles_.quaternion, particles_.angular_momentum, particles_.force, particles_.torque,
+                                   wall_history_, walls_with_history_, wall_touching_, wall_overlap_ratio_, wall_force_z_,
+                                   coordination_, external_force_);
+    reordered_rows_made_ = true;
+  }
+  reorder_row_set<ExecSpace>(reordered_rows_, old_index);
   // Functions of the state above: recomputed, the same bits as moved.
   update_bounding_radii();
   update_shape_frames();
@@ -410,11 +403,18 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
     Kokkos::parallel_reduce("dem::pair_forces", Policy(0, kernel.num_pairs), kernel, packed_flags);
   }
   const View<long long[2]> totals = solve_flag_totals_;
-  Kokkos::parallel_for(
-      "dem::count_solve_flags", Kokkos::RangePolicy<ExecSpace>(0, 1), KOKKOS_LAMBDA(int) {
-        totals(0) += packed_flags() & 0xffffffffLL;
-        totals(1) += packed_flags() >> 32;
-      });
+  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible) {
+    // A host backend's reduction has run to its end on return: add here, no launch (a one-item
+    // kernel costs a fork and join of the thread team, 4 % of a small bed's step).
+    totals(0) += packed_flags() & 0xffffffffLL;
+    totals(1) += packed_flags() >> 32;
+  } else {
+    Kokkos::parallel_for(
+        "dem::count_solve_flags", Kokkos::RangePolicy<ExecSpace>(0, 1), KOKKOS_LAMBDA(int) {
+          totals(0) += packed_flags() & 0xffffffffLL;
+          totals(1) += packed_flags() >> 32;
+        });
+  }
 }
 
 template <class ExecSpace>

@@ -20,6 +20,7 @@
 #include "kernels/neighbor_list.hpp"
 #include "kernels/orientation_frames.hpp"
 #include "kernels/pair_record.hpp"
+#include "kernels/particle_order.hpp"
 #include "kernels/step_timers.hpp"
 
 namespace fluidize {
@@ -201,6 +202,12 @@ class DemSolver {
   View<double* [2]> wall_force_z_;  // per particle: floor's z force, all walls' z force
   View<int*> coordination_;
   View<double* [3]> external_force_;  // per particle, added to every force evaluation (the gas's)
+  // Every array above that a reorder moves, with its saved copy (made at the first reorder).
+  using ReorderedRows = RowSet<View<long long*>, View<int*>, View<double* [3]>, View<double* [3]>, View<double* [4]>,
+                               View<double* [3]>, View<double* [3]>, View<double* [3]>, View<double* [wall_count][3]>,
+                               View<int*>, View<int*>, View<double*>, View<double* [2]>, View<int*>, View<double* [3]>>;
+  ReorderedRows reordered_rows_;
+  bool reordered_rows_made_ = false;
 
   // The list's per-particle sweeps are those of the current positions (a rebuild check ran since
   // the last force evaluation), so the pair kernel may skip the pairs they prove apart.

@@ -28,37 +28,82 @@ Kokkos::View<int*, typename ExecSpace::memory_space> order_by_cell(const Positio
 }
 
 namespace particle_order_detail {
-// Row k of `to` <- row old_index(k) of `from`. A functor: nvcc allows no if-constexpr in which an
-// extended lambda would first capture a variable.
-template <class View, class IndexView>
-struct RowGather {
-  View to;
-  View from;
-  IndexView old_index;
-  KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
-    const int src = old_index(k);
-    if constexpr (View::rank == 1) {
-      to(k) = from(src);
-    } else if constexpr (View::rank == 2) {
-      for (int a = 0; a < static_cast<int>(to.extent(1)); ++a) to(k, a) = from(src, a);
-    } else {
-      for (int a = 0; a < static_cast<int>(to.extent(1)); ++a)
-        for (int b = 0; b < static_cast<int>(to.extent(2)); ++b) to(k, a, b) = from(src, a, b);
-    }
+// Row k of `into` <- row src of `from`, any rank from 1 to 3. A function, not a lambda: nvcc
+// allows no if-constexpr in which an extended lambda would first capture a variable.
+template <class View>
+KOKKOS_INLINE_FUNCTION void copy_row(const View& into, const int k, const View& from, const int src) {
+  static_assert(View::rank >= 1 && View::rank <= 3, "per-particle arrays have rank 1 to 3");
+  if constexpr (View::rank == 1) {
+    into(k) = from(src);
+  } else if constexpr (View::rank == 2) {
+    for (int a = 0; a < static_cast<int>(into.extent(1)); ++a) into(k, a) = from(src, a);
+  } else {
+    for (int a = 0; a < static_cast<int>(into.extent(1)); ++a)
+      for (int b = 0; b < static_cast<int>(into.extent(2)); ++b) into(k, a, b) = from(src, a, b);
   }
+}
+}  // namespace particle_order_detail
+
+// Several per-particle arrays reordered together, each with a saved copy kept between reorders:
+// one kernel saves every row of every array, one gathers them back in the new order, and
+// nothing is allocated after the first. A recursive list of (array, saved copy): device code has
+// no std::tuple.
+template <class... Views>
+struct RowSet;
+
+template <>
+struct RowSet<> {
+  KOKKOS_INLINE_FUNCTION void save(int) const {}
+  KOKKOS_INLINE_FUNCTION void gather(int, int) const {}
+};
+
+template <class V, class... Rest>
+struct RowSet<V, Rest...> {
+  V field;
+  V saved;
+  RowSet<Rest...> rest;
+  KOKKOS_INLINE_FUNCTION void save(const int i) const {
+    particle_order_detail::copy_row(saved, i, field, i);
+    rest.save(i);
+  }
+  KOKKOS_INLINE_FUNCTION void gather(const int k, const int src) const {
+    particle_order_detail::copy_row(field, k, saved, src);
+    rest.gather(k, src);
+  }
+};
+
+inline RowSet<> make_row_set() { return {}; }
+
+// The saved copies are allocated here, once, the size of each array.
+template <class V, class... Rest>
+RowSet<V, Rest...> make_row_set(const V& field, const Rest&... rest) {
+  return {field, V(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(field.label()) + ".saved"), field.layout()),
+          make_row_set(rest...)};
+}
+
+namespace particle_order_detail {
+template <class Rows>
+struct SaveRows {
+  Rows rows;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const { rows.save(i); }
+};
+template <class Rows, class IndexView>
+struct GatherRows {
+  Rows rows;
+  IndexView old_index;
+  KOKKOS_INLINE_FUNCTION void operator()(const int k) const { rows.gather(k, old_index(k)); }
 };
 }  // namespace particle_order_detail
 
-// Applies the order to one per-particle array in place: row k becomes old row old_index(k). In
-// place (through a copy) so that views other objects hold stay valid.
-template <class ExecSpace, class View, class IndexView>
-void reorder_rows(const View& v, const IndexView& old_index) {
-  static_assert(View::rank >= 1 && View::rank <= 3, "reorder_rows: per-particle arrays have rank 1 to 3");
-  View old_rows(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(v.label()) + ".before_reorder"),
-                v.layout());
-  Kokkos::deep_copy(old_rows, v);
-  Kokkos::parallel_for("fluidize::reorder_rows", Kokkos::RangePolicy<ExecSpace>(0, static_cast<int>(v.extent(0))),
-                       particle_order_detail::RowGather<View, IndexView>{v, old_rows, old_index});
+// Row k of every array of `rows` becomes its old row old_index(k), in place (views other objects
+// hold stay valid).
+template <class ExecSpace, class Rows, class IndexView>
+void reorder_row_set(const Rows& rows, const IndexView& old_index) {
+  const int n = static_cast<int>(old_index.extent(0));
+  Kokkos::parallel_for("fluidize::save_rows", Kokkos::RangePolicy<ExecSpace>(0, n),
+                       particle_order_detail::SaveRows<Rows>{rows});
+  Kokkos::parallel_for("fluidize::gather_rows", Kokkos::RangePolicy<ExecSpace>(0, n),
+                       particle_order_detail::GatherRows<Rows, IndexView>{rows, old_index});
 }
 
 }  // namespace fluidize

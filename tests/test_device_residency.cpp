@@ -176,19 +176,21 @@ TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
   EXPECT_EQ(plain.allocations, 0);
   EXPECT_EQ(plain.deallocations, 0);
   EXPECT_EQ(plain.copies, 0);
-  // Kick and drift, the skin test, the pair forces, their solve counters, the gather.
-  EXPECT_LE(plain.kernels, 5 * plain_steps);
-  // Measured 2026-12-24 (Kokkos 3.4.01, OpenMP): 41 allocations and frees, 60 kernels, 17 copies
-  // to the host per rebuild (two cell binnings, a reorder field by field, pair arrays anew).
-  EXPECT_LE(rebuild.allocations, 41 * rebuild_steps);
+  // Kick and drift, the skin test, the pair forces, the gather (a device build adds one for the
+  // solve counters).
+  EXPECT_LE(plain.kernels, (Kokkos::SpaceAccessibility<Kokkos::HostSpace, TestMemSpace>::accessible ? 4 : 5) * plain_steps);
+  // Measured 2026-12-24 (Kokkos 3.4.01, OpenMP): 26 allocations and frees, 47 kernels, 2 copies
+  // per rebuild (two cell binnings and the pair arrays anew; the reorder, one save and one gather
+  // kernel into kept copies, allocates nothing: it made 15 allocations and 15 copies before).
+  EXPECT_LE(rebuild.allocations, 26 * rebuild_steps);
   EXPECT_EQ(rebuild.allocations, rebuild.deallocations) << "nothing kept past the rebuild but the new list";
-  EXPECT_LE(rebuild.kernels, 60 * rebuild_steps);
-  EXPECT_LE(rebuild.copies_to_host, 17 * rebuild_steps);
+  EXPECT_LE(rebuild.kernels, 47 * rebuild_steps);  // 46 on a host backend
+  EXPECT_LE(rebuild.copies, 2 * rebuild_steps);
 #if KOKKOS_VERSION >= 40000
   // Measured with Kokkos 4.6.01 (OpenMP): 5 fences per plain step (one per phase timer and the
-  // skin test's read-back), 126 per rebuild.
+  // skin test's read-back), 81 per rebuild.
   EXPECT_LE(plain.fences, 5 * plain_steps);
-  EXPECT_LE(rebuild.fences, 126 * rebuild_steps);
+  EXPECT_LE(rebuild.fences, 81 * rebuild_steps);
 #endif
 }
 
