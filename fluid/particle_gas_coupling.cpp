@@ -170,7 +170,9 @@ void ParticleGasCoupling<ExecSpace>::locate(const ParticleState<memory_space>& p
         for (int slot = 0; slot < 8; ++slot) fraction(p, slot) = static_cast<double>(count[slot]) / num_samples;
       });
   csr::bin_by_key<ExecSpace>(
-      n_, g.num_cells(), KOKKOS_LAMBDA(const int p) { return base(p); }, bin_offsets_, bin_members_);
+      n_, g.num_cells(), KOKKOS_LAMBDA(const int p) { return base(p); }, bins_);
+  bin_offsets_ = bins_.offsets;
+  bin_members_ = bins_.members;
 
   const auto values = particle_values_;
   Kokkos::parallel_for(

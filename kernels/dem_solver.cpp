@@ -216,7 +216,7 @@ void DemSolver<ExecSpace>::rebuild_pairs_if_needed(bool force_rebuild) {
   }
   // The grid of the list build itself (its cells are the pair cutoff wide).
   const CellGrid grid = make_cell_grid(params_.box, 2 * max_bounding_radius_ + params_.skin, particles_.size());
-  const View<int*> old_index = order_by_cell<ExecSpace>(particles_.position, grid);
+  const View<int*> old_index = order_by_cell<ExecSpace>(particles_.position, grid, order_bins_);
   reorder_particles(old_index);
   rebuild_pairs(particles_.position, candidate_shapes(), old_index);
 }

@@ -207,6 +207,7 @@ class DemSolver {
                                View<double* [3]>, View<double* [3]>, View<double* [3]>, View<double* [wall_count][3]>,
                                View<int*>, View<int*>, View<double*>, View<double* [2]>, View<int*>, View<double* [3]>>;
   ReorderedRows reordered_rows_;
+  csr::BinBuffers<View<int*>> order_bins_;  // the cell sort of each reorder, reused
   bool reordered_rows_made_ = false;
 
   // The list's per-particle sweeps are those of the current positions (a rebuild check ran since

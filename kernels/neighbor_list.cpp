@@ -263,8 +263,9 @@ void NeighborList<ExecSpace>::build(PositionView position, RadiusView radius, co
   grid_ = make_cell_grid(box, cutoff, n);
   const CellGrid grid = grid_;
   csr::bin_by_key<ExecSpace>(
-      n, grid.num_cells(), KOKKOS_LAMBDA(const int i) { return grid.cell_of(load3(position, i)); }, cell_offsets_,
-      cell_particles_);
+      n, grid.num_cells(), KOKKOS_LAMBDA(const int i) { return grid.cell_of(load3(position, i)); }, cell_bins_);
+  cell_offsets_ = cell_bins_.offsets;
+  cell_particles_ = cell_bins_.members;
 
   const bool prune = shapes.enabled();
   if (prune && (shapes.support.extent(0) != position.extent(0) || shapes.orientation.extent(0) != position.extent(0) ||

@@ -7,6 +7,7 @@
 
 #include "core/domain.hpp"
 #include "core/mat3.hpp"
+#include "kernels/parallel/csr_sort.hpp"
 
 namespace fluidize {
 
@@ -161,6 +162,7 @@ class NeighborList {
   Kokkos::View<double*, memory_space> surface_sweep;
 
  private:
+  csr::BinBuffers<Kokkos::View<int*, memory_space>> cell_bins_;  // reused by every build
   Kokkos::View<int*, memory_space> cell_offsets_;
   Kokkos::View<int*, memory_space> cell_particles_;
   Kokkos::View<double* [3], memory_space> reference_position_;  // positions at the last build

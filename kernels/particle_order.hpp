@@ -15,16 +15,14 @@ namespace fluidize {
 
 // The new order as a map new index -> old index: particles grouped by the cell of `grid` their
 // centre lies in (cells in CellGrid::index order), ascending old index within a cell, so the order
-// is the same on any thread count and backend.
-template <class ExecSpace, class PositionView>
-Kokkos::View<int*, typename ExecSpace::memory_space> order_by_cell(const PositionView& position, const CellGrid& grid) {
-  using IntView = Kokkos::View<int*, typename ExecSpace::memory_space>;
+// is the same on any thread count and backend. The map is buffers.members, valid until the next
+// sort with the same buffers.
+template <class ExecSpace, class PositionView, class IntView>
+IntView order_by_cell(const PositionView& position, const CellGrid& grid, csr::BinBuffers<IntView>& buffers) {
   const int n = static_cast<int>(position.extent(0));
-  IntView offsets, old_index;
   csr::bin_by_key<ExecSpace>(
-      n, grid.num_cells(), KOKKOS_LAMBDA(const int i) { return grid.cell_of(load3(position, i)); }, offsets,
-      old_index);
-  return old_index;
+      n, grid.num_cells(), KOKKOS_LAMBDA(const int i) { return grid.cell_of(load3(position, i)); }, buffers);
+  return buffers.members;
 }
 
 namespace particle_order_detail {

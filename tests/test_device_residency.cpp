@@ -179,18 +179,19 @@ TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
   // Kick and drift, the skin test, the pair forces, the gather (a device build adds one for the
   // solve counters).
   EXPECT_LE(plain.kernels, (Kokkos::SpaceAccessibility<Kokkos::HostSpace, TestMemSpace>::accessible ? 4 : 5) * plain_steps);
-  // Measured 2026-12-24 (Kokkos 3.4.01, OpenMP): 26 allocations and frees, 47 kernels, 2 copies
-  // per rebuild (two cell binnings and the pair arrays anew; the reorder, one save and one gather
-  // kernel into kept copies, allocates nothing: it made 15 allocations and 15 copies before).
-  EXPECT_LE(rebuild.allocations, 26 * rebuild_steps);
+  // Measured 2026-12-24 (Kokkos 3.4.01, OpenMP): 18 allocations and frees, 42 kernels, 2 copies
+  // per rebuild: the pair arrays and the list's arrays anew. The reorder (one save and one gather
+  // kernel into kept copies) and the two cell sorts (into kept bins) allocate nothing; they made
+  // 23 allocations and 15 copies before.
+  EXPECT_LE(rebuild.allocations, 18 * rebuild_steps);
   EXPECT_EQ(rebuild.allocations, rebuild.deallocations) << "nothing kept past the rebuild but the new list";
-  EXPECT_LE(rebuild.kernels, 47 * rebuild_steps);  // 46 on a host backend
+  EXPECT_LE(rebuild.kernels, 43 * rebuild_steps);  // 42 on a host backend
   EXPECT_LE(rebuild.copies, 2 * rebuild_steps);
 #if KOKKOS_VERSION >= 40000
   // Measured with Kokkos 4.6.01 (OpenMP): 5 fences per plain step (one per phase timer and the
-  // skin test's read-back), 81 per rebuild.
+  // skin test's read-back), 61 per rebuild.
   EXPECT_LE(plain.fences, 5 * plain_steps);
-  EXPECT_LE(rebuild.fences, 81 * rebuild_steps);
+  EXPECT_LE(rebuild.fences, 61 * rebuild_steps);
 #endif
 }
 

@@ -47,18 +47,41 @@ void sort_rows(const OffsetView& row_offsets, const EntryView& entries) {
       });
 }
 
+// The arrays of a counting sort, kept by the caller from one sort to the next so that a sort of
+// the same sizes allocates nothing: the rows out (offsets, members) and two scratch arrays.
+template <class IntView>
+struct BinBuffers {
+  IntView offsets;  // bins + 1
+  IntView members;  // n
+  IntView cursor;   // bins
+  IntView bin;      // n
+};
+
+// `view` with `size` entries: itself when it has them, else a new one (contents undefined).
+template <class IntView>
+void fit(IntView& view, const char* label, int size) {
+  if (static_cast<int>(view.extent(0)) != size) view = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), size);
+}
+
 // Counting sort of items 0..n-1 into `bins` bins by bin_of(i) in [0, bins): count, scan, fill with
 // atomic cursors, then each bin sorted by item index so the order does not depend on the atomics.
 // Afterwards the items of bin b are members[offsets(b), offsets(b+1)), ascending.
 template <class ExecSpace, class BinOf, class IntView>
-void bin_by_key(int n, int bins, const BinOf& bin_of, IntView& offsets_out, IntView& members_out) {
+void bin_by_key(int n, int bins, const BinOf& bin_of, BinBuffers<IntView>& buffers) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
-  offsets_out = IntView("fluidize::bin_offsets", bins + 1);
-  members_out = IntView("fluidize::bin_members", n);
-  IntView cursor("fluidize::bin_cursor", bins);
-  IntView bin(Kokkos::ViewAllocateWithoutInitializing("fluidize::bin_of"), n);
-  const IntView offsets = offsets_out;
-  const IntView members = members_out;
+  fit(buffers.offsets, "fluidize::bin_offsets", bins + 1);
+  fit(buffers.members, "fluidize::bin_members", n);
+  fit(buffers.cursor, "fluidize::bin_cursor", bins);
+  fit(buffers.bin, "fluidize::bin_of", n);
+  const IntView offsets = buffers.offsets;
+  const IntView members = buffers.members;
+  const IntView cursor = buffers.cursor;
+  const IntView bin = buffers.bin;
+  Kokkos::parallel_for(
+      "fluidize::csr_clear_bins", Policy(0, bins + 1), KOKKOS_LAMBDA(const int b) {
+        offsets(b) = 0;
+        if (b < bins) cursor(b) = 0;
+      });
   Kokkos::parallel_for(
       "fluidize::csr_count_bins", Policy(0, n), KOKKOS_LAMBDA(const int i) {
         const int b = bin_of(i);
