@@ -36,8 +36,17 @@ ParticleState<TestMemSpace> sized(int n) {
   return s;
 }
 
-// 140 prolates thrown together near the floor: after 3000 steps many touch, some through the
-// periodic boundary.
+int crossing_contacts(const DemHostState& s, double thickness) {
+  std::unordered_map<long long, double> y;
+  for (std::size_t i = 0; i < s.id.size(); ++i) y[s.id[i]] = s.position[3 * i + 1];
+  int n = 0;
+  for (std::size_t e = 0; e < s.history_first_id.size(); ++e)
+    n += std::abs(y[s.history_second_id[e]] - y[s.history_first_id[e]]) > 0.5 * thickness;
+  return n;
+}
+
+// 140 prolates thrown together near the floor: after some thousand steps many touch, some through
+// the periodic boundary.
 DemHostState thrown_bed(const std::vector<Shape>& shapes, const DemParameters& p) {
   InsertionRequest req;
   req.shapes = shapes;
@@ -68,7 +77,11 @@ DemHostState thrown_bed(const std::vector<Shape>& shapes, const DemParameters& p
   Kokkos::deep_copy(state.quaternion, q);
   Solver solver(p, shapes, state);
   solver.initialize();
+  // Until some contacts reach through the periodic boundary (3000 steps with GCC; the step
+  // count differs with the compiler's trajectory, the test's claim does not).
   for (int k = 0; k < 3000; ++k) solver.step();
+  for (int more = 0; more < 40 && crossing_contacts(solver.export_state(), p.box.length_y()) < 3; ++more)
+    for (int k = 0; k < 500; ++k) solver.step();
   return solver.export_state();
 }
 
@@ -86,14 +99,6 @@ std::unordered_map<long long, std::array<double, 6>> evaluate(const DemParameter
   return out;
 }
 
-int crossing_contacts(const DemHostState& s, double thickness) {
-  std::unordered_map<long long, double> y;
-  for (std::size_t i = 0; i < s.id.size(); ++i) y[s.id[i]] = s.position[3 * i + 1];
-  int n = 0;
-  for (std::size_t e = 0; e < s.history_first_id.size(); ++e)
-    n += std::abs(y[s.history_second_id[e]] - y[s.history_first_id[e]]) > 0.5 * thickness;
-  return n;
-}
 
 TEST(PeriodicTiling, CopiesFeelTheOriginalsForcesAndTorques) {
   const std::vector<Shape> shapes{make_spheroid(d, 2.0, 1349.5)};
