@@ -17,7 +17,7 @@ fluidize_add_test(test_bed_structure SOURCES test_bed_structure.cpp LIBS fluidiz
 fluidize_add_test(test_vdw_figures SOURCES test_vdw_figures.cpp ${PROJECT_SOURCE_DIR}/apps/vdw_figures.cpp LIBS fluidize_kernels)
 fluidize_add_test(test_packing_setup SOURCES test_packing_setup.cpp LIBS fluidize_dem)
 fluidize_add_test(test_periodic_tiling SOURCES test_periodic_tiling.cpp LIBS fluidize_dem)
-fluidize_add_test(test_device_residency SOURCES test_device_residency.cpp LIBS fluidize_dem)
+fluidize_add_test(test_device_residency SOURCES test_device_residency.cpp LIBS fluidize_coupling)
 fluidize_add_test(test_drag_laws SOURCES test_drag_laws.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_gas_column SOURCES test_gas_column.cpp LIBS fluidize_fluid)
 fluidize_add_test(test_k_epsilon SOURCES test_k_epsilon.cpp LIBS fluidize_fluid)

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "core/time_step.hpp"
+#include "coupling/cfd_dem_coupler.hpp"
 #include "kernels/dem_solver.hpp"
 #include "kernels/setup/particle_insertion.hpp"
 #include "tests/test_harness.hpp"
@@ -22,6 +23,7 @@ using Solver = DemSolver<TestExecSpace>;
 
 struct RuntimeCounts {
   long allocations = 0, deallocations = 0, kernels = 0, copies = 0, copies_to_host = 0, fences = 0;
+  long value_reads = 0;  // fences for a reduction's value wanted on the host (Kokkos 4 names them)
 };
 RuntimeCounts counts;
 
@@ -38,6 +40,7 @@ void on_copy(Kokkos::Tools::SpaceHandle dst, const char*, const void*, Kokkos::T
 void on_fence(const char* name, uint32_t, uint64_t*) {
   if (std::strncmp(name, "Kokkos::Tools::", 15) == 0) return;
   ++counts.fences;
+  if (std::strstr(name, "result being") != nullptr) ++counts.value_reads;
   if (std::getenv("FLUIDIZE_SHOW_FENCES")) std::printf("fence %s\n", name);
 }
 
@@ -68,8 +71,7 @@ struct Counting {
 
 constexpr double d = 50e-6;
 
-std::unique_ptr<Solver> cohesive_bed() {
-  const std::vector<Shape> shapes{make_spheroid(d, 2.5, 1349.5), make_spheroid(d, 1.0, 1349.5)};
+DemParameters cohesive_bed_parameters(const std::vector<Shape>& shapes) {
   DemParameters p;
   p.box.lo = {0, 0, 0};
   p.box.hi = {12 * d, 6 * d, 60 * d};
@@ -79,6 +81,12 @@ std::unique_ptr<Solver> cohesive_bed() {
   p.vdw.hamaker = 2.1e-21;
   p.vdw.h_min = 4e-10;
   p.vdw.h_max = 0.05 * d;
+  return p;
+}
+
+std::unique_ptr<Solver> cohesive_bed() {
+  const std::vector<Shape> shapes{make_spheroid(d, 2.5, 1349.5), make_spheroid(d, 1.0, 1349.5)};
+  const DemParameters p = cohesive_bed_parameters(shapes);
   InsertionRequest req;
   req.shapes = shapes;
   req.counts = {120, 80};
@@ -192,6 +200,62 @@ TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
   // skin test's read-back), 61 per rebuild.
   EXPECT_LE(plain.fences, 5 * plain_steps);
   EXPECT_LE(rebuild.fences, 61 * rebuild_steps);
+#endif
+}
+
+// One gas step (the coupling: porosity, drag, the gas's projection with its pressure solve) on
+// the same bed under a 4 x 1 x 20 grid. Measured and held to what it is today, so that it can
+// only fall: the gas step is the next part of the device-resident work.
+// Measured 2026-12-24: 129 allocations and frees, 453 kernels (Kokkos 3.4; 324 with Kokkos 4,
+// which fills new views by memset), 4 copies; with Kokkos 4 281 fences, 11 of them for a
+// reduction's value on the host.
+constexpr long GAS_ALLOCATIONS = 129, GAS_KERNELS = 453, GAS_FENCES = 281, GAS_VALUE_READS = 11;
+
+TEST(DeviceResidency, CountsPerGasStep) {
+  auto solver = cohesive_bed();
+  const std::vector<Shape> shapes{make_spheroid(d, 2.5, 1349.5), make_spheroid(d, 1.0, 1349.5)};
+  const DemParameters p = cohesive_bed_parameters(shapes);
+  CouplingSettings c;
+  c.gas.grid.lo = {0, 0, 0};
+  c.gas.grid.h = {3 * d, 6 * d, 3 * d};
+  c.gas.grid.nx = 4;
+  c.gas.grid.ny = 1;
+  c.gas.grid.nz = 20;
+  c.gas.grid.periodic_y = true;
+  c.gas.density = 1.205;
+  c.gas.viscosity = 1.8e-5;
+  c.gas.gravity = p.gravity;
+  c.gas.superficial_velocity = 0.005;
+  c.dem_steps_per_gas_step = 10;
+  c.gas.dt = c.dem_steps_per_gas_step * p.dt;
+  c.probe_height = 50 * d;
+  CfdDemCoupler<TestExecSpace> coupler(c, *solver);
+  coupler.start();
+  RuntimeCounts total;
+  const int gas_steps = 10;
+  for (int g = 0; g < gas_steps; ++g) {
+    for (int k = 0; k < c.dem_steps_per_gas_step; ++k) solver->step();
+    Counting counting;
+    coupler.couple();
+    total.allocations += counts.allocations;
+    total.deallocations += counts.deallocations;
+    total.kernels += counts.kernels;
+    total.copies += counts.copies;
+    total.fences += counts.fences;
+    total.value_reads += counts.value_reads;
+  }
+  std::printf("per gas step (%d): %.1f allocations, %.1f deallocations, %.1f kernels, %.1f copies, %.1f fences "
+              "(%.1f for reduction values on the host)\n",
+              gas_steps, double(total.allocations) / gas_steps, double(total.deallocations) / gas_steps,
+              double(total.kernels) / gas_steps, double(total.copies) / gas_steps, double(total.fences) / gas_steps,
+              double(total.value_reads) / gas_steps);
+  EXPECT_EQ(total.allocations, total.deallocations);
+  EXPECT_LE(total.allocations, GAS_ALLOCATIONS * gas_steps);
+  EXPECT_LE(total.kernels, GAS_KERNELS * gas_steps);
+  EXPECT_LE(total.copies, 4 * gas_steps);
+#if KOKKOS_VERSION >= 40000
+  EXPECT_LE(total.fences, GAS_FENCES * gas_steps);
+  EXPECT_LE(total.value_reads, GAS_VALUE_READS * gas_steps);
 #endif
 }
 
