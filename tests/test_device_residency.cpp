@@ -14,6 +14,7 @@
 #include "coupling/cfd_dem_coupler.hpp"
 #include "kernels/dem_solver.hpp"
 #include "kernels/setup/particle_insertion.hpp"
+#include "kernels/setup/upload_particles.hpp"
 #include "tests/test_harness.hpp"
 
 namespace {
@@ -24,7 +25,25 @@ using Solver = DemSolver<TestExecSpace>;
 struct RuntimeCounts {
   long allocations = 0, deallocations = 0, kernels = 0, copies = 0, copies_to_host = 0, fences = 0;
   long value_reads = 0;  // fences for a reduction's value wanted on the host (Kokkos 4 names them)
+  RuntimeCounts& operator+=(const RuntimeCounts& o) {
+    allocations += o.allocations;
+    deallocations += o.deallocations;
+    kernels += o.kernels;
+    copies += o.copies;
+    copies_to_host += o.copies_to_host;
+    fences += o.fences;
+    value_reads += o.value_reads;
+    return *this;
+  }
 };
+
+void report(const char* what, const RuntimeCounts& c, int steps) {
+  std::printf("%s (%d): %.1f allocations, %.1f deallocations, %.1f kernels, %.1f copies (%.1f to the host), "
+              "%.1f fences (%.1f for reduction values on the host)\n",
+              what, steps, double(c.allocations) / steps, double(c.deallocations) / steps, double(c.kernels) / steps,
+              double(c.copies) / steps, double(c.copies_to_host) / steps, double(c.fences) / steps,
+              double(c.value_reads) / steps);
+}
 RuntimeCounts counts;
 
 void on_allocate(Kokkos::Tools::SpaceHandle, const char*, const void*, uint64_t) { ++counts.allocations; }
@@ -44,30 +63,27 @@ void on_fence(const char* name, uint32_t, uint64_t*) {
   if (std::getenv("FLUIDIZE_SHOW_FENCES")) std::printf("fence %s\n", name);
 }
 
-// Counts while alive.
-struct Counting {
-  Counting() {
-    counts = {};
-    namespace kt = Kokkos::Tools::Experimental;
-    kt::set_allocate_data_callback(on_allocate);
-    kt::set_deallocate_data_callback(on_deallocate);
-    kt::set_begin_parallel_for_callback(on_kernel);
-    kt::set_begin_parallel_reduce_callback(on_kernel);
-    kt::set_begin_parallel_scan_callback(on_kernel);
-    kt::set_begin_deep_copy_callback(on_copy);
-    kt::set_begin_fence_callback(on_fence);
-  }
-  ~Counting() {
-    namespace kt = Kokkos::Tools::Experimental;
-    kt::set_allocate_data_callback(nullptr);
-    kt::set_deallocate_data_callback(nullptr);
-    kt::set_begin_parallel_for_callback(nullptr);
-    kt::set_begin_parallel_reduce_callback(nullptr);
-    kt::set_begin_parallel_scan_callback(nullptr);
-    kt::set_begin_deep_copy_callback(nullptr);
-    kt::set_begin_fence_callback(nullptr);
-  }
-};
+// The counting callbacks on, or all off (nullptr).
+void set_callbacks(bool on) {
+  namespace kt = Kokkos::Tools::Experimental;
+  kt::set_allocate_data_callback(on ? on_allocate : nullptr);
+  kt::set_deallocate_data_callback(on ? on_deallocate : nullptr);
+  kt::set_begin_parallel_for_callback(on ? on_kernel : nullptr);
+  kt::set_begin_parallel_reduce_callback(on ? on_kernel : nullptr);
+  kt::set_begin_parallel_scan_callback(on ? on_kernel : nullptr);
+  kt::set_begin_deep_copy_callback(on ? on_copy : nullptr);
+  kt::set_begin_fence_callback(on ? on_fence : nullptr);
+}
+
+// What `work` asks of the runtime.
+template <class Work>
+RuntimeCounts count(const Work& work) {
+  counts = {};
+  set_callbacks(true);
+  work();
+  set_callbacks(false);
+  return counts;
+}
 
 constexpr double d = 50e-6;
 
@@ -84,8 +100,10 @@ DemParameters cohesive_bed_parameters(const std::vector<Shape>& shapes) {
   return p;
 }
 
+std::vector<Shape> cohesive_bed_shapes() { return {make_spheroid(d, 2.5, 1349.5), make_spheroid(d, 1.0, 1349.5)}; }
+
 std::unique_ptr<Solver> cohesive_bed() {
-  const std::vector<Shape> shapes{make_spheroid(d, 2.5, 1349.5), make_spheroid(d, 1.0, 1349.5)};
+  const std::vector<Shape> shapes = cohesive_bed_shapes();
   const DemParameters p = cohesive_bed_parameters(shapes);
   InsertionRequest req;
   req.shapes = shapes;
@@ -95,26 +113,7 @@ std::unique_ptr<Solver> cohesive_bed() {
   req.region_top = 30 * d;
   req.initial_speed = 0.2;
   req.seed = 5;
-  const InsertionResult ins = insert_particles(req);
-  ParticleState<TestMemSpace> state(static_cast<int>(ins.particles.size()));
-  auto shape = Kokkos::create_mirror_view(state.shape);
-  auto id = Kokkos::create_mirror_view(state.id);
-  auto x = Kokkos::create_mirror_view(state.position);
-  auto v = Kokkos::create_mirror_view(state.velocity);
-  auto q = Kokkos::create_mirror_view(state.quaternion);
-  for (int i = 0; i < state.size(); ++i) {
-    id(i) = i;
-    shape(i) = ins.particles[i].shape;
-    store3(x, i, ins.particles[i].position);
-    store3(v, i, ins.particles[i].velocity);
-    store_quat(q, i, ins.particles[i].orientation);
-  }
-  Kokkos::deep_copy(state.id, id);
-  Kokkos::deep_copy(state.shape, shape);
-  Kokkos::deep_copy(state.position, x);
-  Kokkos::deep_copy(state.velocity, v);
-  Kokkos::deep_copy(state.quaternion, q);
-  auto solver = std::make_unique<Solver>(p, shapes, state);
+  auto solver = std::make_unique<Solver>(p, shapes, upload_particles<TestMemSpace>(insert_particles(req)));
   solver->initialize();
   for (int k = 0; k < 300; ++k) solver->step();
   return solver;
@@ -130,21 +129,10 @@ StepCounts count_steps(Solver& solver) {
   StepCounts out;
   for (int k = 0; k < 400 && (out.plain_steps < 20 || out.rebuild_steps < 3); ++k) {
     const int builds = solver.list_builds();
-    RuntimeCounts c;
-    {
-      Counting counting;
-      solver.step();
-      c = counts;
-    }
+    const RuntimeCounts c = count([&] { solver.step(); });
     const bool rebuilt = solver.list_builds() != builds;
-    RuntimeCounts& into = rebuilt ? out.rebuild : out.plain;
+    (rebuilt ? out.rebuild : out.plain) += c;
     (rebuilt ? out.rebuild_steps : out.plain_steps)++;
-    into.allocations += c.allocations;
-    into.deallocations += c.deallocations;
-    into.kernels += c.kernels;
-    into.copies += c.copies;
-    into.copies_to_host += c.copies_to_host;
-    into.fences += c.fences;
   }
   return out;
 }
@@ -157,8 +145,7 @@ TEST(DeviceResidency, WithoutPhaseTimingAStepFencesOnlyForItsReadBack) {
   solver->reset_timers();
   const StepCounts c = count_steps(*solver);
   ASSERT_GE(c.plain_steps, 20);
-  std::printf("without phase timing, per step without a rebuild: %.1f fences, %.1f kernels\n",
-              double(c.plain.fences) / c.plain_steps, double(c.plain.kernels) / c.plain_steps);
+  report("without phase timing, per step without a rebuild", c.plain, c.plain_steps);
   EXPECT_EQ(solver->timers().total(), 0.0) << "no timing asked, none done";
 #if KOKKOS_VERSION >= 40000
   EXPECT_EQ(c.plain.fences, c.plain_steps);
@@ -173,12 +160,6 @@ TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
   const int plain_steps = counted.plain_steps, rebuild_steps = counted.rebuild_steps;
   ASSERT_GE(plain_steps, 20);
   ASSERT_GE(rebuild_steps, 3);
-  auto report = [](const char* what, const RuntimeCounts& c, int steps) {
-    std::printf("%s (%d steps): %.1f allocations, %.1f deallocations, %.1f kernels, %.1f copies (%.1f to the host), "
-                "%.1f fences\n",
-                what, steps, double(c.allocations) / steps, double(c.deallocations) / steps, double(c.kernels) / steps,
-                double(c.copies) / steps, double(c.copies_to_host) / steps, double(c.fences) / steps);
-  };
   report("per step without a rebuild", plain, plain_steps);
   report("per step with a rebuild", rebuild, rebuild_steps);
   EXPECT_EQ(plain.allocations, 0);
@@ -209,12 +190,11 @@ TEST(DeviceResidency, CountsPerStepAndPerRebuild) {
 // Measured 2026-12-24: 129 allocations and frees, 453 kernels (Kokkos 3.4; 324 with Kokkos 4,
 // which fills new views by memset), 4 copies; with Kokkos 4 281 fences, 11 of them for a
 // reduction's value on the host.
-constexpr long GAS_ALLOCATIONS = 129, GAS_KERNELS = 453, GAS_FENCES = 281, GAS_VALUE_READS = 11;
+constexpr long GAS_ALLOCATIONS = 129, GAS_KERNELS = 453;
 
 TEST(DeviceResidency, CountsPerGasStep) {
   auto solver = cohesive_bed();
-  const std::vector<Shape> shapes{make_spheroid(d, 2.5, 1349.5), make_spheroid(d, 1.0, 1349.5)};
-  const DemParameters p = cohesive_bed_parameters(shapes);
+  const DemParameters p = cohesive_bed_parameters(cohesive_bed_shapes());
   CouplingSettings c;
   c.gas.grid.lo = {0, 0, 0};
   c.gas.grid.h = {3 * d, 6 * d, 3 * d};
@@ -235,27 +215,16 @@ TEST(DeviceResidency, CountsPerGasStep) {
   const int gas_steps = 10;
   for (int g = 0; g < gas_steps; ++g) {
     for (int k = 0; k < c.dem_steps_per_gas_step; ++k) solver->step();
-    Counting counting;
-    coupler.couple();
-    total.allocations += counts.allocations;
-    total.deallocations += counts.deallocations;
-    total.kernels += counts.kernels;
-    total.copies += counts.copies;
-    total.fences += counts.fences;
-    total.value_reads += counts.value_reads;
+    total += count([&] { coupler.couple(); });
   }
-  std::printf("per gas step (%d): %.1f allocations, %.1f deallocations, %.1f kernels, %.1f copies, %.1f fences "
-              "(%.1f for reduction values on the host)\n",
-              gas_steps, double(total.allocations) / gas_steps, double(total.deallocations) / gas_steps,
-              double(total.kernels) / gas_steps, double(total.copies) / gas_steps, double(total.fences) / gas_steps,
-              double(total.value_reads) / gas_steps);
+  report("per gas step", total, gas_steps);
   EXPECT_EQ(total.allocations, total.deallocations);
   EXPECT_LE(total.allocations, GAS_ALLOCATIONS * gas_steps);
   EXPECT_LE(total.kernels, GAS_KERNELS * gas_steps);
   EXPECT_LE(total.copies, 4 * gas_steps);
 #if KOKKOS_VERSION >= 40000
-  EXPECT_LE(total.fences, GAS_FENCES * gas_steps);
-  EXPECT_LE(total.value_reads, GAS_VALUE_READS * gas_steps);
+  EXPECT_LE(total.fences, 281 * gas_steps);
+  EXPECT_LE(total.value_reads, 11 * gas_steps);
 #endif
 }
 

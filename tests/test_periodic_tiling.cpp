@@ -10,6 +10,7 @@
 #include "core/time_step.hpp"
 #include "kernels/dem_solver.hpp"
 #include "kernels/setup/particle_insertion.hpp"
+#include "kernels/setup/upload_particles.hpp"
 #include "kernels/setup/periodic_tiling.hpp"
 #include "tests/test_harness.hpp"
 
@@ -29,11 +30,6 @@ DemParameters bed_parameters(const std::vector<Shape>& shapes, double thickness,
   p.dt = 0.2 * time_step_bounds(shapes, p.material, 0.5).critical_time;
   p.skin = 0.1 * d;
   return p;
-}
-
-ParticleState<TestMemSpace> sized(int n) {
-  ParticleState<TestMemSpace> s(n);
-  return s;
 }
 
 int crossing_contacts(const DemHostState& s, double thickness) {
@@ -56,25 +52,10 @@ DemHostState thrown_bed(const std::vector<Shape>& shapes, const DemParameters& p
   req.region_top = 12 * d;
   req.initial_speed = 0.2;
   req.seed = 3;
-  const InsertionResult ins = insert_particles(req);
-  ParticleState<TestMemSpace> state(static_cast<int>(ins.particles.size()));
+  ParticleState<TestMemSpace> state = upload_particles<TestMemSpace>(insert_particles(req));
   auto id = Kokkos::create_mirror_view(state.id);
-  auto shape = Kokkos::create_mirror_view(state.shape);
-  auto x = Kokkos::create_mirror_view(state.position);
-  auto v = Kokkos::create_mirror_view(state.velocity);
-  auto q = Kokkos::create_mirror_view(state.quaternion);
-  for (int i = 0; i < state.size(); ++i) {
-    id(i) = 7 + 2 * i;  // ids neither indices nor contiguous
-    shape(i) = ins.particles[i].shape;
-    store3(x, i, ins.particles[i].position);
-    store3(v, i, ins.particles[i].velocity);
-    store_quat(q, i, ins.particles[i].orientation);
-  }
+  for (int i = 0; i < state.size(); ++i) id(i) = 7 + 2 * i;  // ids neither indices nor contiguous
   Kokkos::deep_copy(state.id, id);
-  Kokkos::deep_copy(state.shape, shape);
-  Kokkos::deep_copy(state.position, x);
-  Kokkos::deep_copy(state.velocity, v);
-  Kokkos::deep_copy(state.quaternion, q);
   Solver solver(p, shapes, state);
   solver.initialize();
   // Until some contacts reach through the periodic boundary (3000 steps with GCC; the step
@@ -88,7 +69,7 @@ DemHostState thrown_bed(const std::vector<Shape>& shapes, const DemParameters& p
 // Forces and torques of one evaluation of a state, by id.
 std::unordered_map<long long, std::array<double, 6>> evaluate(const DemParameters& p, const std::vector<Shape>& shapes,
                                                               const DemHostState& s) {
-  Solver solver(p, shapes, sized(static_cast<int>(s.id.size())));
+  Solver solver(p, shapes, ParticleState<TestMemSpace>(static_cast<int>(s.id.size())));
   solver.restart_from(s);
   solver.initialize();
   const DemHostState e = solver.export_state();
