@@ -69,9 +69,8 @@ std::unique_ptr<DemSolver<Space>> tiled_bed(const BenchOptions& o, double alpha,
                                             PreparedCase& pc) {
   pc = prepare_case_settings(bench_case(o, alpha, o.tile_y));
   const DemHostState state = tile_along_y(bed.export_state(), 6 * o.diameter, o.tile_y);
-  InsertionResult sized;
-  sized.particles.resize(state.id.size());
-  auto solver = std::make_unique<DemSolver<Space>>(pc.params, pc.shapes, upload_particles<Space::memory_space>(sized));
+  auto solver = std::make_unique<DemSolver<Space>>(pc.params, pc.shapes,
+                                                   ParticleState<Space::memory_space>(static_cast<int>(state.id.size())));
   solver->restart_from(state);
   solver->rebuild_pairs_if_needed(true);
   return solver;

@@ -32,9 +32,10 @@ struct VectorDifference {
   long long worst_id = -1;
 };
 
-VectorDifference compare_vectors(const DemHostState& a, const DemHostState& ref, const std::vector<double> DemHostState::*field) {
-  std::unordered_map<long long, std::size_t> row_of;
-  for (std::size_t i = 0; i < ref.id.size(); ++i) row_of[ref.id[i]] = i;
+// row_of: the reference's row of each id.
+VectorDifference compare_vectors(const DemHostState& a, const DemHostState& ref,
+                                 const std::unordered_map<long long, std::size_t>& row_of,
+                                 const std::vector<double> DemHostState::*field) {
   const std::vector<double>& va = a.*field;
   const std::vector<double>& vr = ref.*field;
   VectorDifference d;
@@ -87,7 +88,7 @@ int run_forces(const ForcesOptions& o) {
   PreparedCase pc;
   DemHostState state;
   try {
-    pc = prepare_case(config);
+    pc = prepare_case_settings(config);  // the particles come from the checkpoint
     state = from_checkpoint(input);
     validate_restart_state(state, static_cast<int>(pc.shapes.size()));
   } catch (const std::exception& e) {
@@ -95,7 +96,8 @@ int run_forces(const ForcesOptions& o) {
     return exit_usage;
   }
 
-  DemSolver<Space> solver(pc.params, pc.shapes, upload_particles<Space::memory_space>(pc.insertion));
+  // Sized as the case: restart_from refuses a checkpoint with another number of particles.
+  DemSolver<Space> solver(pc.params, pc.shapes, ParticleState<Space::memory_space>(pc.total_particles));
   solver.restart_from(state);
   solver.initialize();  // the forces and torques of this state, its contact histories included
   const DemHostState evaluated = solver.export_state();
@@ -114,8 +116,10 @@ int run_forces(const ForcesOptions& o) {
     std::cerr << "fluidize forces: " << e.what() << "\n";
     return exit_usage;
   }
-  const VectorDifference f = compare_vectors(evaluated, ref, &DemHostState::force);
-  const VectorDifference t = compare_vectors(evaluated, ref, &DemHostState::torque);
+  std::unordered_map<long long, std::size_t> row_of;
+  for (std::size_t i = 0; i < ref.id.size(); ++i) row_of[ref.id[i]] = i;
+  const VectorDifference f = compare_vectors(evaluated, ref, row_of, &DemHostState::force);
+  const VectorDifference t = compare_vectors(evaluated, ref, row_of, &DemHostState::torque);
   std::printf("| quantity | rms of reference | max difference / rms | at particle id |\n|---|---|---|---|\n");
   std::printf("| force | %.6g N | %.3g | %lld |\n", f.rms, f.max_relative, f.worst_id);
   std::printf("| torque | %.6g N m | %.3g | %lld |\n", t.rms, t.max_relative, t.worst_id);
