@@ -171,8 +171,6 @@ void ParticleGasCoupling<ExecSpace>::locate(const ParticleState<memory_space>& p
       });
   csr::bin_by_key<ExecSpace>(
       n_, g.num_cells(), KOKKOS_LAMBDA(const int p) { return base(p); }, bins_);
-  bin_offsets_ = bins_.offsets;
-  bin_members_ = bins_.members;
 
   const auto values = particle_values_;
   Kokkos::parallel_for(
@@ -198,8 +196,8 @@ template <class ExecSpace>
 void ParticleGasCoupling<ExecSpace>::gather_to_cells(Kokkos::View<double* [4], memory_space> per_particle,
                                                      Kokkos::View<double* [4], memory_space> per_cell) {
   const GasGrid g = grid_;
-  const auto offsets = bin_offsets_;
-  const auto members = bin_members_;
+  const auto offsets = bins_.offsets;
+  const auto members = bins_.members;
   const auto fraction = fraction_;
   Kokkos::parallel_for(
       "coupling::gather_to_cells", Kokkos::RangePolicy<ExecSpace>(0, g.num_cells()), KOKKOS_LAMBDA(const int c) {

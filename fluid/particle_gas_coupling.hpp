@@ -86,8 +86,7 @@ class ParticleGasCoupling {
   Kokkos::View<double* [3], memory_space> samples_;  // points in the unit ball
   Kokkos::View<int*, memory_space> base_cell_;       // lower corner of each particle's 2x2x2 stencil
   Kokkos::View<double* [8], memory_space> fraction_; // volume fraction per stencil slot
-  csr::BinBuffers<Kokkos::View<int*, memory_space>> bins_;  // reused by every coupling step
-  Kokkos::View<int*, memory_space> bin_offsets_, bin_members_;
+  csr::BinBuffers<Kokkos::View<int*, memory_space>> bins_;  // particles by base cell, reused by every coupling step
   CellView porosity_, solid_fraction_, drag_coefficient_;
   CellVecView drag_source_;
   CellVecView cell_velocity_, cell_gradient_;

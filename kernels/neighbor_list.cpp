@@ -264,15 +264,13 @@ void NeighborList<ExecSpace>::build(PositionView position, RadiusView radius, co
   const CellGrid grid = grid_;
   csr::bin_by_key<ExecSpace>(
       n, grid.num_cells(), KOKKOS_LAMBDA(const int i) { return grid.cell_of(load3(position, i)); }, cell_bins_);
-  cell_offsets_ = cell_bins_.offsets;
-  cell_particles_ = cell_bins_.members;
 
   const bool prune = shapes.enabled();
   if (prune && (shapes.support.extent(0) != position.extent(0) || shapes.orientation.extent(0) != position.extent(0) ||
                 shapes.sweep_radius.extent(0) != position.extent(0)))
     throw std::invalid_argument("NeighborList::build: the candidate shapes do not have one row per particle");
   const neighbor_detail::PartnerSearch<PositionView, RadiusView, IntView, CandidateShapes<memory_space>> search{
-      position, radius, cell_offsets_, cell_particles_, grid_, box, skin, shapes, prune};
+      position, radius, cell_bins_.offsets, cell_bins_.members, grid_, box, skin, shapes, prune};
   num_pairs_ = neighbor_detail::build_pairs<ExecSpace>(search, n, offsets, first, second);
   neighbor_detail::build_transpose<ExecSpace>(second, n, reverse_offsets, reverse_pair);
   gap_bound = prune ? neighbor_detail::gap_bounds<ExecSpace>(position, first, second, shapes.support, box)

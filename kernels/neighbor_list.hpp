@@ -137,8 +137,8 @@ class NeighborList {
   double skin() const { return skin_; }
   const CellGrid& grid() const { return grid_; }
   // Particles of cell c are cell_particles()[cell_offsets()(c), cell_offsets()(c+1)), ascending.
-  Kokkos::View<const int*, memory_space> cell_offsets() const { return cell_offsets_; }
-  Kokkos::View<const int*, memory_space> cell_particles() const { return cell_particles_; }
+  Kokkos::View<const int*, memory_space> cell_offsets() const { return cell_bins_.offsets; }
+  Kokkos::View<const int*, memory_space> cell_particles() const { return cell_bins_.members; }
   // Positions at the last build, the skin criterion's reference (checkpoints save it).
   Kokkos::View<const double* [3], memory_space> reference_position() const { return reference_position_; }
   // Orientations at the last build of a list built with shapes (else empty); checkpoints save it.
@@ -163,8 +163,6 @@ class NeighborList {
 
  private:
   csr::BinBuffers<Kokkos::View<int*, memory_space>> cell_bins_;  // reused by every build
-  Kokkos::View<int*, memory_space> cell_offsets_;
-  Kokkos::View<int*, memory_space> cell_particles_;
   Kokkos::View<double* [3], memory_space> reference_position_;  // positions at the last build
   Kokkos::View<double* [4], memory_space> reference_orientation_;  // with shapes: orientations then
   Kokkos::View<const double*, memory_space> sweep_radius_;         // with shapes
