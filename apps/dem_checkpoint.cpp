@@ -24,6 +24,7 @@ Checkpoint to_checkpoint(const DemHostState& s) {
   c.int_attributes["iteration_cap_hits"] = s.iteration_cap_hits;
   c.int_attributes["deep_overlaps"] = s.deep_overlaps;
   c.int_attributes["list_builds"] = s.list_builds;
+  c.real_attributes["max_approach_speed"] = s.max_approach_speed;
   c.int_arrays["id"] = s.id;
   c.int_arrays["shape"] = {s.shape.begin(), s.shape.end()};
   c.real_arrays["position"] = s.position;
@@ -50,6 +51,9 @@ DemHostState from_checkpoint(const Checkpoint& c) {
   s.iteration_cap_hits = checkpoint_entry(c.int_attributes, "iteration_cap_hits");
   s.deep_overlaps = checkpoint_entry(c.int_attributes, "deep_overlaps");
   s.list_builds = checkpoint_entry(c.int_attributes, "list_builds");
+  // Older checkpoints did not monitor it: the restart starts monitoring afresh.
+  const auto approach = c.real_attributes.find("max_approach_speed");
+  s.max_approach_speed = approach == c.real_attributes.end() ? 0.0 : approach->second;
   s.id = checkpoint_entry(c.int_arrays, "id");
   s.shape = to_int(checkpoint_entry(c.int_arrays, "shape"));
   s.position = checkpoint_entry(c.real_arrays, "position");

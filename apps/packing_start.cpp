@@ -89,6 +89,8 @@ DemHostState packing_state(const Checkpoint& packing, const std::string& packing
   DemHostState state = from_checkpoint(packing);
   state.step = 0;
   state.time = 0;
+  // A new run, with its own time step and guard: the pour's impacts are not its own.
+  state.max_approach_speed = 0;
   return state;
 }
 

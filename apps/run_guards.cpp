@@ -8,10 +8,19 @@ namespace fluidize {
 std::string dem_guard_failure(const DemDiagnostics& d, const DemSolver<Kokkos::DefaultExecutionSpace>& solver,
                               const PreparedCase& pc, const CaseConfig& c) {
   const bool non_finite = d.first_non_finite >= 0;
-  if (!non_finite && !(d.max_overlap_ratio > c.guard.max_overlap_fraction)) return "";
+  const TimeStepBounds& b = pc.bounds;
+  const bool too_fast = d.max_approach_speed > b.guard_speed;
+  if (!non_finite && !too_fast && !(d.max_overlap_ratio > c.guard.max_overlap_fraction)) return "";
   std::ostringstream os;
   os << "run stopped at step " << solver.step_count() << " (t = " << solver.time() << " s): ";
-  if (non_finite) {
+  if (too_fast && !non_finite) {
+    os << "two surfaces met at " << d.max_approach_speed << " m/s, faster than the " << b.guard_speed
+       << " m/s this time step is checked for (twice the " << b.resolved_speed
+       << " m/s it resolves; the step was sized for an approach speed of " << b.impact_speed << " m/s, "
+       << (c.time.approach_speed ? "time.approach_speed" : "the fall from the top of the insertion region")
+       << "). Set time.approach_speed to at least " << d.max_approach_speed << " m/s"
+       << (c.time.dt ? " and check time.dt against the bound it derives" : "") << ".";
+  } else if (non_finite) {
     auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.particles().id);
     os << "particle " << id(d.first_non_finite)
        << " has a non-finite position, velocity, force, orientation, angular momentum or torque. Likely cause: the time step (dt = " << pc.params.dt

@@ -16,7 +16,7 @@ struct Column {
 
 #define FLUIDIZE_COLUMN(field, group) \
   Column { #field, [](const TimeseriesRow& r) { return r.field; }, Group::group }
-const std::array<Column, 41> columns = {
+const std::array<Column, 42> columns = {
     FLUIDIZE_COLUMN(time, dem),
     FLUIDIZE_COLUMN(step, dem),
     FLUIDIZE_COLUMN(kinetic_energy, dem),
@@ -26,6 +26,7 @@ const std::array<Column, 41> columns = {
     FLUIDIZE_COLUMN(wall_contacts, dem),
     FLUIDIZE_COLUMN(mean_coordination, dem),
     FLUIDIZE_COLUMN(max_overlap_ratio, dem),
+    FLUIDIZE_COLUMN(max_approach_speed, dem),
     FLUIDIZE_COLUMN(outside_domain, dem),
     FLUIDIZE_COLUMN(pair_list_builds, dem),
     FLUIDIZE_COLUMN(iteration_cap_hits, dem),
@@ -79,6 +80,7 @@ TimeseriesRow dem_row(const DemDiagnostics& d, double time, long long step, int 
   r.wall_contacts = d.wall_contacts;
   r.mean_coordination = particles ? 2.0 * d.contacts / particles : 0.0;
   r.max_overlap_ratio = d.max_overlap_ratio;
+  r.max_approach_speed = d.max_approach_speed;
   r.outside_domain = d.outside_domain;
   r.pair_list_builds = list_builds;
   r.iteration_cap_hits = double(d.iteration_cap_hits);

@@ -15,6 +15,7 @@ struct TimeseriesRow {
   double time = 0, step = 0;
   double kinetic_energy = 0, kinetic_energy_per_weight = 0, max_speed = 0;
   double contacts = 0, wall_contacts = 0, mean_coordination = 0, max_overlap_ratio = 0, outside_domain = 0;
+  double max_approach_speed = 0;  // since the start, DemDiagnostics::max_approach_speed
   double pair_list_builds = 0, iteration_cap_hits = 0, deep_overlaps = 0, cohesive_pairs = 0;
   double floor_force_z = 0, wall_force_z = 0, momentum_z = 0;
   // With a gas section: the latest gas step's measurements (zeros before the gas starts).

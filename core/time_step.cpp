@@ -36,6 +36,9 @@ TimeStepBounds time_step_bounds(const std::vector<Shape>& shapes, const Material
   }
   b.critical_time = std::min(b.rayleigh_time, b.hertz_time / 5);
   b.max_dt = max_dt_fraction * b.critical_time;
+  // t_H(v) = t_H(v0) (v0 / v)^(1/5): the speed at which t_H / 5 = t_crit.
+  b.resolved_speed = b.impact_speed * std::pow(b.hertz_time / (5 * b.critical_time), 5);
+  b.guard_speed = guard_speed_factor * b.resolved_speed;
   return b;
 }
 

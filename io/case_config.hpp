@@ -54,6 +54,9 @@ struct SettleConfig {
 struct TimeConfig {
   std::optional<double> dt;  // [s]; unset: the safe bound times safety_factor
   double safety_factor = 0.2;  // fraction of the Rayleigh/Hertz bound used when dt is unset
+  // The largest normal approach speed of two surfaces the step is sized for [m/s]; unset: the
+  // fall from the top of the insertion region plus insertion.initial_speed.
+  std::optional<double> approach_speed;
   double end_time = 1.0;   // [s]
 };
 
@@ -121,7 +124,8 @@ struct DerivedConfig {
   std::vector<Shape> shapes;     // one per particles entry
   double insertion_bottom = 0;   // the z range of inserted centres as used [m]
   double insertion_top = 0;
-  TimeStepBounds time_step;      // at the impact speed of a fall from insertion_top
+  double fall_speed = 0;         // of a fall from insertion_top, plus insertion.initial_speed [m/s]
+  TimeStepBounds time_step;      // at time.approach_speed, else at fall_speed
   double dt = 0;                 // the DEM time step [s]: time.dt, or safety_factor x the bound
   double h_max = 0;              // the van der Waals upper cut-off [m]; 0 without cohesion
   Vec3 gas_cell;                 // the gas cells' size [m]; zero without gas

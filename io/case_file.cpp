@@ -529,6 +529,7 @@ TimeConfig read_time(const Section& top) {
   TimeConfig t;
   if (auto dt = s.get("dt")) t.dt = dt->number(positive());
   s.read("safety_factor", t.safety_factor, above_up_to(0, 1));
+  if (auto v = s.get("approach_speed")) t.approach_speed = v->number(above_up_to(0, 1000));
   t.end_time = s.require("end_time").number(positive());
   s.check_keys();
   return t;
@@ -930,25 +931,26 @@ DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
   d.insertion_bottom = region.bottom;
   d.insertion_top = region.top;
   const double fall = region.top - box.lo.z;
-  const double impact = std::sqrt(2 * norm(c.gravity) * std::max(fall, 0.0)) + c.insertion.initial_speed;
+  d.fall_speed = std::sqrt(2 * norm(c.gravity) * std::max(fall, 0.0)) + c.insertion.initial_speed;
   // Far beyond any bed (sound speed in air is 343 m/s); it would derive a step of nothing.
-  if (!(impact <= 1000))
+  if (!c.time.approach_speed && !(d.fall_speed <= 1000))
     fail_at(source, "gravity",
             "a fall from the top of the insertion region (with insertion.initial_speed) reaches " +
-                format_number(impact) + " m/s, above 1000 m/s");
+                format_number(d.fall_speed) + " m/s, above 1000 m/s; or set time.approach_speed");
+  const double impact = c.time.approach_speed ? *c.time.approach_speed : d.fall_speed;
   check_shapes_representable(source, c, d.shapes);
   d.time_step = time_step_bounds(d.shapes, c.material, impact);
   if (!(std::isnormal(d.time_step.critical_time) && d.time_step.critical_time > 0))  // impact is finite here
     fail_at(source, "material.youngs_modulus",
             "with material.density, the particle sizes and gravity it gives a time-step bound of " +
-                format_number(d.time_step.critical_time) + " s (impact speed " + format_number(impact) +
+                format_number(d.time_step.critical_time) + " s (approach speed " + format_number(impact) +
                 " m/s), not a usable positive number; check those values");
   if (c.time.dt) {
     if (*c.time.dt > d.time_step.max_dt) {
       std::ostringstream os;
       os << *c.time.dt << " s is above the safe bound " << d.time_step.max_dt << " s (half of min(Rayleigh time "
-         << d.time_step.rayleigh_time << " s, Hertz time/5 " << d.time_step.hertz_time / 5 << " s at impact speed "
-         << d.time_step.impact_speed << " m/s)); use a smaller dt or leave it unset";
+         << d.time_step.rayleigh_time << " s, Hertz time/5 " << d.time_step.hertz_time / 5 << " s at approach speed "
+         << d.time_step.impact_speed << " m/s, time.approach_speed)); use a smaller dt or leave it unset";
       fail_at(source, "time.dt", os.str());
     }
     d.dt = *c.time.dt;

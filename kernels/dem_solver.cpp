@@ -61,6 +61,7 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
   external_force_ = View<double* [3]>("external_force", n);
   solve_flag_totals_ = View<long long[2]>("solve_flag_totals");
   step_solve_flags_ = View<long long>("step_solve_flags");
+  max_approach_speed_ = View<double>("max_approach_speed");
   shape_A_ = View<double* [6]>("shape_A", n);
   shape_Q_ = View<double* [6]>("shape_Q", n);
   angular_velocity_ = View<double* [3]>("angular_velocity", n);
@@ -316,6 +317,7 @@ PairKernelInputs<typename ExecSpace::memory_space> DemSolver<ExecSpace>::pair_ke
   in.table = shapes_.device;
   in.record = {pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
                pair_warm_start_, pair_overlap_ratio_, pair_touching_};
+  in.approach = {max_approach_speed_};
   return in;
 }
 
@@ -418,6 +420,12 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
 }
 
 template <class ExecSpace>
+double DemSolver<ExecSpace>::max_approach_speed() const {
+  auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), max_approach_speed_);
+  return host();
+}
+
+template <class ExecSpace>
 std::array<long long, 2> DemSolver<ExecSpace>::solve_flag_totals() const {
   auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solve_flag_totals_);
   return {host(0), host(1)};
@@ -461,6 +469,7 @@ void DemSolver<ExecSpace>::gather_forces_and_walls(bool finish_kick) {
   const VanDerWaals vdw = params_.vdw;
   const bool wall_cohesion = params_.wall_cohesion && vdw.hamaker > 0 && vdw.h_max > 0;
   const double wall_range = wall_cohesion ? vdw.h_max : 0.0;
+  const ApproachMonitor<memory_space> approach{max_approach_speed_};
   // Each particle's sum is the same whichever thread makes it, so the chunks may go anywhere.
   Kokkos::parallel_for(
       "dem::walls_and_gather",
@@ -514,6 +523,7 @@ void DemSolver<ExecSpace>::gather_forces_and_walls(bool finish_kick) {
             from_wall = load.force;
             updated = load.tangential;
             if (load.touching) {
+              approach.note(load.approach_speed);
               ti += load.contact_torque;
               ++touching_walls;
               worst = max_with(worst, load.overlap_ratio);
@@ -643,6 +653,7 @@ DemDiagnostics DemSolver<ExecSpace>::diagnostics() {
   const std::array<long long, 2> flags = solve_flag_totals();
   d.iteration_cap_hits = flags[0];
   d.deep_overlaps = flags[1];
+  d.max_approach_speed = max_approach_speed();
   return d;
 }
 

@@ -61,6 +61,7 @@ struct DemDiagnostics {
   int outside_domain = 0;           // centres outside the box (counted, never dropped)
   long long iteration_cap_hits = 0; // cumulative narrow-phase pairs that hit the Newton cap
   long long deep_overlaps = 0;      // cumulative pairs with a centre inside the other particle
+  double max_approach_speed = 0;    // largest normal approach speed of touching surfaces so far [m/s]
   int first_non_finite = -1;        // a particle with a non-finite x, v, f, q, L or torque, or -1
 };
 
@@ -87,6 +88,7 @@ struct DemHostState {
   std::vector<double> history_vdw_normal;  // 3 per entry: warm start of the gap solve
   std::vector<double> wall_history;        // wall_count * 3 per particle
   long long iteration_cap_hits = 0, deep_overlaps = 0, list_builds = 0;
+  double max_approach_speed = 0;  // [m/s], DemSolver::max_approach_speed
 };
 
 template <class ExecSpace>
@@ -129,6 +131,9 @@ class DemSolver {
   // A force per particle [N] (n x 3, zero at start) that every force evaluation adds, e.g. the
   // particle-fluid force, held fixed over the DEM sub-steps of a gas step. Write into it.
   View<double* [3]> external_force() const { return external_force_; }
+  // The largest normal approach speed of touching surfaces (pairs and walls) since the start of
+  // the run, kept through restarts [m/s]; reads a device scalar back.
+  double max_approach_speed() const;
   long long step_count() const { return step_; }
   double time() const { return time_; }
   int list_builds() const { return list_.builds(); }
@@ -221,6 +226,9 @@ class DemSolver {
   View<long long[2]> solve_flag_totals_;
   View<long long> step_solve_flags_;
   std::array<long long, 2> solve_flag_totals() const;
+  // The largest normal approach speed of a touching pair or wall contact since the start [m/s],
+  // on the device like the counters.
+  View<double> max_approach_speed_;
   StepTimers timers_;
 };
 

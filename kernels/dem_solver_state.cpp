@@ -31,6 +31,7 @@ DemHostState DemSolver<ExecSpace>::export_state() const {
   s.iteration_cap_hits = flags[0];
   s.deep_overlaps = flags[1];
   s.list_builds = list_.builds();
+  s.max_approach_speed = max_approach_speed();
 
   const auto first = to_host_vector(list_.first);
   const auto second = to_host_vector(list_.second);
@@ -140,6 +141,7 @@ void DemSolver<ExecSpace>::restart_from(const DemHostState& s) {
   flags(0) = s.iteration_cap_hits;
   flags(1) = s.deep_overlaps;
   Kokkos::deep_copy(solve_flag_totals_, flags);
+  Kokkos::deep_copy(max_approach_speed_, s.max_approach_speed);
 }
 
 #define FLUIDIZE_INSTANTIATE(Space)                                      \

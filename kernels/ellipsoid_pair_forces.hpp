@@ -23,7 +23,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   template <class T>
   using View = Kokkos::View<T, MemorySpace>;
   using Inputs::box, Inputs::dt, Inputs::law, Inputs::num_pairs, Inputs::first, Inputs::second, Inputs::x,
-      Inputs::v, Inputs::omega, Inputs::shape, Inputs::table, Inputs::record;
+      Inputs::v, Inputs::omega, Inputs::shape, Inputs::table, Inputs::record, Inputs::approach;
 
   explicit EllipsoidPairForces(const Inputs& inputs) : Inputs(inputs) {}
 
@@ -134,6 +134,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         load = &scalar_load;
       }
       store3(record.tangential, p, spring);
+      approach.note(load->approach_speed);
       f_i = load->force_i;
       t_i = load->torque_i;
       t_j = load->torque_j;
@@ -156,7 +157,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
     }
     store3(vdw_normal, p, next_normal);
     if (cohesion()) store3(vdw_force, p, cohesion_force);
-    record.store_load(p, {f_i, t_i, t_j});
+    record.store_load(p, {f_i, t_i, t_j, 0.0});
     return flags;
   }
 
@@ -228,7 +229,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         const contact_lanes::LoadLanes loads = contact_loads(law, c, dt);
         for (int k = 0; k < n; ++k) {
           const PairLoad load{lanes::lane(loads.force_i, k), lanes::lane(loads.torque_i, k),
-                              lanes::lane(loads.torque_j, k)};
+                              lanes::lane(loads.torque_j, k), loads.approach_speed[k]};
           flags += finish(pairs[k], r[first_lane + k], g[k], true, &load, lanes::lane(c.tangential, k));
         }
       } else {

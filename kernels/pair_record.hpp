@@ -20,6 +20,7 @@ struct SpherePair {
 template <class V>
 struct PairLoadOf {
   V force_i, torque_i, torque_j;
+  simd::real_of<V> approach_speed;  // -(v_rel . n) at the contact point (the time step's guard)
 };
 using PairLoad = PairLoadOf<Vec3>;
 
@@ -36,7 +37,8 @@ KOKKOS_FORCEINLINE_FUNCTION PairLoadOf<V> contact_load(const HertzMindlin& law, 
   const V v_rel = vj + cross(wj, arm_j) - vi - cross(wi, arm_i);
   const ContactResponseOf<V> c = law.evaluate(overlap, radius, m_eff, normal, v_rel, wi - wj, tangential, dt);
   tangential = c.tangential_displacement;
-  return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i, cross(arm_j, -c.force_i) - c.rolling_torque_i};
+  return {c.force_i, cross(arm_i, c.force_i) + c.rolling_torque_i, cross(arm_j, -c.force_i) - c.rolling_torque_i,
+          -c.normal_velocity};
 }
 
 // The per-pair outputs of the pair kernels, indexed by pair.
@@ -68,6 +70,18 @@ struct PairRecord {
   }
 };
 
+// The largest normal approach speed of touching surfaces since the run began: the time step is
+// sized for an approach speed, and the run's guard compares this with it. A maximum is the same
+// whatever the order of the updates, so the atomic keeps runs deterministic; it is taken only
+// when the stored value is exceeded (rare after the first contacts), so threads seldom contend.
+template <class MemorySpace>
+struct ApproachMonitor {
+  Kokkos::View<double, MemorySpace> largest;
+  KOKKOS_FORCEINLINE_FUNCTION void note(double approach_speed) const {
+    if (approach_speed > largest()) Kokkos::atomic_fetch_max(&largest(), approach_speed);
+  }
+};
+
 // What every pair kernel reads: the step, the contact law, the list, the particles and the
 // per-pair buffers (DemSolver::pair_kernel_inputs fills it).
 template <class MemorySpace>
@@ -86,6 +100,7 @@ struct PairKernelInputs {
   View<int*> shape;
   View<Shape*> table;
   PairRecord<MemorySpace> record;
+  ApproachMonitor<MemorySpace> approach;  // fed with each touching pair's PairLoad::approach_speed
 };
 
 // The pair list and what the last force evaluation left per pair, read-only (analysis, output).

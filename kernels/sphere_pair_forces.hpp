@@ -17,7 +17,7 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
   template <class T>
   using View = Kokkos::View<T, MemorySpace>;
   using Inputs::box, Inputs::dt, Inputs::law, Inputs::num_pairs, Inputs::first, Inputs::second, Inputs::x,
-      Inputs::v, Inputs::omega, Inputs::shape, Inputs::table, Inputs::record;
+      Inputs::v, Inputs::omega, Inputs::shape, Inputs::table, Inputs::record, Inputs::approach;
 
   explicit SpherePairForces(const Inputs& inputs) : Inputs(inputs) {}
 
@@ -71,6 +71,7 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
         contact_load(law, t.overlap, pair.radius, t.normal, t.point, t.r, pair.mass, load3(v, i), load3(v, j),
                      load3(omega, i), load3(omega, j), spring, dt);
     store3(record.tangential, p, spring);
+    approach.note(load.approach_speed);
     mark_touching(p, t.overlap);
     record.store_load(p, load);
   }
@@ -137,9 +138,11 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
       for (int k = 0; k < lanes::width && g * lanes::width + k < count; ++k) {
         const int p = touching[g * lanes::width + k];
         store3(record.tangential, p, lanes::lane(in[g].tangential, k));
+        approach.note(load.approach_speed[k]);
         mark_touching(p, in[g].overlap[k]);
         record.store_load(
-            p, {lanes::lane(load.force_i, k), lanes::lane(load.torque_i, k), lanes::lane(load.torque_j, k)});
+            p, {lanes::lane(load.force_i, k), lanes::lane(load.torque_i, k), lanes::lane(load.torque_j, k),
+                load.approach_speed[k]});
       }
     }
   }

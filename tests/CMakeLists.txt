@@ -220,6 +220,10 @@ add_test(NAME cli_run_overlap_guard COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FI
          "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/guard-overlap.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_guard;-q;--overwrite"
          -DEXPECT_RC=1 "-DEXPECT_TEXT=run stopped at step [0-9]+ .*particle [0-9]+ overlaps .*failure_checkpoint.h5"
          -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
+add_test(NAME cli_run_approach_speed_guard COMMAND "${CMAKE_COMMAND}" -DCMD=$<TARGET_FILE:fluidize>
+         "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/cases/guard-approach.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_guard_approach;-q;--overwrite"
+         -DEXPECT_RC=1 "-DEXPECT_TEXT=run stopped at step [0-9]+ .*two surfaces met at [0-9.]+ m/s.*Set time.approach_speed to at least"
+         -P "${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake")
 # The longest command-line runs: the optimised builds (openmp, clang) run them; the sanitizer
 # build, five to ten times slower, leaves them out (its preset excludes the label), since the
 # restart and output code they drive is also driven by the shorter cli_* tests it does run.

@@ -359,6 +359,10 @@ TEST(CaseFile, OutOfRangeValuesAreNamed) {
                "case.yaml: time.safety_factor: must be > 0 and <= 1, got 1.5");
   EXPECT_ERROR(with("end_time: 0.5", "end_time: 0.5\n  safety_factor: 0"),
                "case.yaml: time.safety_factor: must be > 0 and <= 1, got 0");
+  EXPECT_ERROR(with("end_time: 0.5", "end_time: 0.5\n  approach_speed: 0"),
+               "case.yaml: time.approach_speed: must be > 0 and <= 1000, got 0");
+  EXPECT_ERROR(with("end_time: 0.5", "end_time: 0.5\n  approach_speed: fast"),
+               "case.yaml: time.approach_speed: expected a number, got 'fast'");
   EXPECT_ERROR(kMinimal + "output:\n  snapshot_interval: -1\n",
                "case.yaml: output.snapshot_interval: must be >= 0, got -1");
   EXPECT_ERROR(kMinimal + "settle:\n  check_interval: -0.01\n",
@@ -645,6 +649,14 @@ TEST(CaseFile, TheReaderDerivesTimeStepCutoffAndGasStep) {
   EXPECT_NEAR(d.time_step.impact_speed, std::sqrt(2 * 9.81 * d.insertion_top), 1e-12);
   EXPECT_EQ(d.time_step.critical_time, std::min(d.time_step.rayleigh_time, d.time_step.hertz_time / 5));
   EXPECT_DOUBLE_EQ(d.dt, 0.2 * d.time_step.critical_time);
+  EXPECT_DOUBLE_EQ(d.fall_speed, d.time_step.impact_speed);
+  // A stated approach speed replaces the fall's; slow enough, the Rayleigh time governs and
+  // contacts are resolved up to the speed at which the Hertz time / 5 reaches it.
+  const CaseConfig slow = parse_case(with("end_time: 0.5", "end_time: 0.5\n  approach_speed: 0.01", gas), "x");
+  EXPECT_DOUBLE_EQ(slow.derived.time_step.impact_speed, 0.01);
+  EXPECT_TRUE(slow.derived.time_step.rayleigh_governs());
+  EXPECT_DOUBLE_EQ(slow.derived.dt, 0.2 * slow.derived.time_step.rayleigh_time);
+  EXPECT_GT(slow.derived.dt, d.dt);
   // For 1 mm particles the force is below 1 % of the weight from 2 h_min on: h_max = 2 h_min.
   EXPECT_DOUBLE_EQ(d.h_max, 2e-9);
   EXPECT_DOUBLE_EQ(d.gas_dt, 50 * d.dt);

@@ -183,4 +183,26 @@ TEST(TimeStep, RayleighAndHertzTimesOfTheSeedMaterial) {
               1e-12);
 }
 
+// The speed a step resolves: the approach speed itself where the Hertz time governs; where the
+// Rayleigh time does, the faster speed at which the Hertz time / 5 falls to it. The guard is twice that.
+TEST(TimeStep, ResolvedApproachSpeedIsWhereTheHertzTimeMeetsTheCriticalTime) {
+  Material m;
+  const Shape s = make_spheroid(50e-6, 2.5, 1349.5);
+  const TimeStepBounds fast = time_step_bounds({s}, m, 0.5);
+  ASSERT_FALSE(fast.rayleigh_governs());
+  EXPECT_DOUBLE_EQ(fast.resolved_speed, 0.5);
+  EXPECT_DOUBLE_EQ(fast.guard_speed, 1.0);
+  const TimeStepBounds slow = time_step_bounds({s}, m, 0.005);
+  ASSERT_TRUE(slow.rayleigh_governs());
+  EXPECT_EQ(slow.critical_time, slow.rayleigh_time);
+  EXPECT_GT(slow.resolved_speed, 0.005);
+  // At the resolved speed the bound is the same whichever time one takes.
+  const TimeStepBounds at_resolved = time_step_bounds({s}, m, slow.resolved_speed);
+  EXPECT_NEAR(at_resolved.hertz_time / 5 / slow.rayleigh_time, 1.0, 1e-12);
+  EXPECT_NEAR(slow.guard_speed, 2 * slow.resolved_speed, 1e-15);
+  // t_H ~ v^(-1/5): for the seed's material the Rayleigh time takes over below about 3 cm/s at
+  // any size (both times scale with the size), here for alpha 2.5.
+  EXPECT_NEAR(slow.resolved_speed, 0.032, 0.002);
+}
+
 }  // namespace

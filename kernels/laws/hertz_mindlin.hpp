@@ -21,6 +21,7 @@ struct ContactResponseOf {
   V tangential_displacement;  // delta_t to store for the next step (tangent plane, |.| <= delta_t,max)
   V tangential_force_i;       // the tangential part of force_i (in the tangent plane)
   simd::real_of<V> normal_force;  // |f_n| after clipping (>= 0)
+  simd::real_of<V> normal_velocity;  // v_rel . n: negative while the surfaces approach
   simd::mask_of<V> sliding;       // |delta_t| reached delta_t,max: Coulomb sliding
 };
 using ContactResponse = ContactResponseOf<Vec3>;
@@ -64,6 +65,7 @@ struct HertzMindlin {
     const R gamma_n = normal_damping * simd::sqrt(8 * effective_mass * effective_modulus * sqrt_r_delta);
     const R f_n = simd::max_with(simd::broadcast<R>(0.0), elastic - gamma_n * v_n);
     out.normal_force = f_n;
+    out.normal_velocity = v_n;
 
     // Tangential: the Mindlin stick range and the Coulomb limit scale with the elastic |f_cn|, as in
     // docs/model.md section 3, not with the damped normal force. The stored spring is turned into

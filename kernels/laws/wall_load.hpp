@@ -16,6 +16,7 @@ struct WallLoad {
   Vec3 tangential;       // the wall's tangential spring after the step (zero when apart) [m]
   bool touching = false;
   double overlap_ratio = 0;  // overlap / d_p
+  double approach_speed = 0;  // of the contact point towards the wall while touching [m/s]
 };
 
 // `c` is the wall contact's geometry (detect_wall_contact or sphere_wall_contact), `v` and `w` the
@@ -33,6 +34,7 @@ KOKKOS_FORCEINLINE_FUNCTION WallLoad wall_load(const HertzMindlin& law, const Va
     load.contact_torque = cross(c.point, r.force_i) + r.rolling_torque_i;
     load.touching = true;
     load.overlap_ratio = c.overlap / s.equivalent_diameter;
+    load.approach_speed = -r.normal_velocity;
   }
   if (cohesion) {
     const VdwWallResult attraction = van_der_waals_wall(vdw, c, s.semi_axes);

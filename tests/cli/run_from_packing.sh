@@ -16,8 +16,13 @@ sed 's/end_time: .*/end_time: 0.5/' "$case" >"$work/later.yaml"
   >/dev/null 2>"$work/err" || fail "the run from the packing failed"
 grep -q "from the packing" "$work/err" || fail "the run did not say where it started"
 grep -q "\"started_from_packing\": \"$work/packing/checkpoint.h5\"" "$work/from/summary.json" || fail "summary.json lacks the packing"
-"$compare" --ignore time,step "$work/straight/checkpoint.h5" "$work/from/checkpoint.h5" ||
+# The clock and the approach-speed monitor start afresh in the new run; the state continues.
+"$compare" --ignore time,step,max_approach_speed "$work/straight/checkpoint.h5" "$work/from/checkpoint.h5" ||
   fail "the run from the packing did not continue it bitwise"
+approach=$(sed -n 's/.*"max_approach_speed_m_s": \([0-9.e+-]*\).*/\1/p' "$work/from/summary.json")
+straight=$(sed -n 's/.*"max_approach_speed_m_s": \([0-9.e+-]*\).*/\1/p' "$work/straight/summary.json")
+awk -v a="$approach" -v s="$straight" 'BEGIN { exit !(a > 0 && a <= s) }' ||
+  fail "the run from the packing monitors its own approach speeds ($approach m/s; the straight run $straight)"
 grep -q '"steps": 2000,' "$work/from/summary.json" || fail "the clock did not start at zero"
 
 refused() {  # refused SED_EXPRESSION EXPECTED_TEXT
