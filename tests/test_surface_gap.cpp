@@ -44,6 +44,15 @@ std::vector<SurfaceGap> solve_on_device(const std::vector<PairInput>& pairs) {
   return map_on_device<SurfaceGap>(pairs, SolveGap{});
 }
 
+// The same solve told that nothing beyond `limit` matters.
+struct SolveGapUpTo {
+  double limit = 0;
+  KOKKOS_INLINE_FUNCTION SurfaceGap operator()(const PairInput& p) const {
+    return fluidize::minimum_surface_gap(p.r, fluidize::ellipsoid_frame(p.qi, p.semi_i),
+                                         fluidize::ellipsoid_frame(p.qj, p.semi_j), p.warm_normal, limit);
+  }
+};
+
 // ---- host-side conversions and pair generation ----
 using fluidize::oracle::to_eigen;
 using fluidize::oracle::from_eigen;
@@ -177,6 +186,40 @@ TEST(SurfaceGap, NanometreGapsAtFiftyMicrons) {
   EXPECT_LT(smallest, 3e-9);
   std::printf("[ nm gaps ] %zu pairs, d_p = 50 um, smallest gap %.2e m: worst rel. gap error %.2e, normal %.2e rad\n",
               pairs.size(), smallest, w.gap, w.angle);
+}
+
+// ---- (b2) a solve that stops once the gap is known to exceed h_max ----
+// The van der Waals force needs the gap only below h_max: a solve told so stops at the first
+// iterate whose phi exceeds it, a lower bound of the gap. Pairs around a 22 nm h_max at 50 um:
+// every stopped solve is one whose full answer is indeed above the limit, and every other
+// answer is the full solve's, bit for bit (so the forces, and the trajectories, are unchanged).
+TEST(SurfaceGap, StopsOnceTheGapIsBeyondTheLimit) {
+  std::mt19937_64 rng(53);
+  const double d_p = 50e-6, h_max = 22e-9;
+  std::vector<PairInput> pairs;
+  for (double alpha : {0.25, 0.5, 1.0, 2.5, 3.5})
+    for (int k = 0; k < 40; ++k) pairs.push_back(random_pair({alpha, alpha, d_p, d_p}, log_uniform(2e-9, 2e-6, rng) / d_p, rng));
+  const auto full = solve_on_device(pairs);
+  const auto limited = map_on_device<SurfaceGap>(pairs, SolveGapUpTo{h_max});
+  int stopped = 0, below = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (limited[k].beyond) {
+      ++stopped;
+      EXPECT_GT(full[k].gap, h_max) << "pair " << k;
+      EXPECT_LE(limited[k].gap, full[k].gap * (1 + 1e-12)) << "a stopped solve's gap is a lower bound";
+      EXPECT_LE(limited[k].iterations, full[k].iterations);
+    } else {
+      below += full[k].gap < h_max;
+      EXPECT_EQ(limited[k].gap, full[k].gap) << "pair " << k;
+      EXPECT_EQ(limited[k].normal.x, full[k].normal.x);
+      EXPECT_EQ(limited[k].curvature_factor, full[k].curvature_factor);
+    }
+  }
+  // Most of these pairs are beyond h_max, and most of those are known so before converging.
+  EXPECT_GT(stopped, static_cast<int>(pairs.size()) / 2);
+  EXPECT_GT(below, 0);
+  std::printf("[ stop above ] %zu pairs: %d stopped beyond h_max, %d below it solved in full\n", pairs.size(), stopped,
+              below);
 }
 
 // ---- (c) small overlaps: -gap is the separating-axis (minimum translation) depth ----

@@ -28,6 +28,9 @@ struct SurfaceGap {
   int iterations = 0;           // Newton steps to convergence (line-search trials and the final polish not counted)
   int start_iterations = 0;     // Perram-Wertheim iterations of a cold start (0 when warm)
   bool converged = false;       // |(I - n n^T)(x_j - x_i)| < residual_tolerance * (h_i + h_j), then one more step
+  // Stopped once the gap was known to exceed the caller's limit: `gap` is then a lower bound and
+  // the normal and points those of the last iterate, not the closest ones.
+  bool beyond = false;
 };
 
 namespace gap_detail {
@@ -39,6 +42,9 @@ constexpr double armijo_slope = 1e-4;
 // A step whose predicted gain of phi is below this (relative to h_i + h_j) is inside phi's own
 // round-off; Armijo would then reject good quadratic-phase steps at random and stall the solve.
 constexpr double round_off_gain = 1e-13;
+// The margin of stop_above, relative to h_i + h_j: a million times round_off_gain, and at 50 um
+// still 5e-14 m, a thousandth of h_max's smallest derived value.
+constexpr double beyond_margin = 1e-9;
 constexpr double max_turn = 0.5;  // largest tangent step [rad]: keeps normalize(n + E t) meaningful
 
 constexpr double pw_tolerance = 1e-6;  // |d lambda|; only a starting normal, Newton on n does the rest
@@ -128,18 +134,34 @@ KOKKOS_INLINE_FUNCTION Vec3 start_normal(Vec3 r, const Mat3& Qi, const Mat3& Qj,
 
 }  // namespace gap_detail
 
+inline constexpr double no_stop = 1e300;  // stop_above: solve to convergence
+
 // r = c_j - c_i (minimum image applied by the caller). warm_normal: the previous step's normal,
 // or a zero vector for a cold start from the Perram-Wertheim normal. Well posed for separated
 // pairs and for overlaps smaller than the smallest radii of curvature; for overlapping pairs the
 // contact detection's normal is the one to use for forces.
+// stop_above: phi at any normal is a lower bound of the gap (the planes normal to n touching the
+// two bodies are phi apart), and the iterates only climb (the line search accepts no loss beyond
+// round_off_gain); so once an iterate's phi exceeds stop_above plus a margin far above that
+// round-off, the gap does too and the solve stops there (`beyond`): a caller that needs no more
+// than "farther than h_max" gets the same answer without the rest of the iterations.
 KOKKOS_INLINE_FUNCTION SurfaceGap minimum_surface_gap(Vec3 r, const EllipsoidFrame& ei, const EllipsoidFrame& ej,
-                                                      Vec3 warm_normal) {
+                                                      Vec3 warm_normal, double stop_above = no_stop) {
   using namespace gap_detail;
   SurfaceGap out;
   Support s = evaluate_support(r, ei.Q, ej.Q, start_normal(r, ei.Q, ej.Q, warm_normal, out.start_iterations));
   Vec3 e1, e2;
   Sym2 Bi, Bj;
+  const double stop_at = stop_above + beyond_margin * (s.h_i + s.h_j);
   for (int it = 0;; ++it) {
+    if (s.phi > stop_at) {
+      out.beyond = true;
+      out.gap = s.phi;
+      out.normal = s.n;
+      out.point_i = s.x_i;
+      out.point_j = s.x_j;
+      return out;
+    }
     tangent_basis(s.n, e1, e2);
     Bi = radius_tensor(ei.Q, s.Qn_i, s.h_i, e1, e2);
     Bj = radius_tensor(ej.Q, s.Qn_j, s.h_j, e1, e2);

@@ -91,7 +91,7 @@ struct VdwPairResult {
   Vec3 force_i;   // on i; j receives -force_i (third law)
   Vec3 torque_i;  // about c_i
   Vec3 torque_j;  // about c_j
-  double gap = 0; // measured separation: the minimum gap when separated, -overlap when in contact
+  double gap = 0; // measured separation: the minimum gap when separated (a lower bound beyond h_max), -overlap when in contact
   bool active = false;  // a non-zero force was applied
   Vec3 normal;    // common normal i -> j; store it as the next step's warm_normal
   bool converged = true;  // the gap solve converged (true when none was needed)
@@ -103,7 +103,8 @@ struct VdwPairResult {
 //     the contact normal, contact point and Hertz radius (eta chi sigma = 2 R*) are used, so the
 //     force joins the separated branch continuously at contact;
 //   warm_normal = the previous step's result.normal (zero vector: cold start).
-// Separated pairs get the exact gap, closest points and curvature from minimum_surface_gap. The
+// Separated pairs get the exact gap, closest points and curvature from minimum_surface_gap (a pair
+// shown farther apart than h_max gets a lower bound of its gap, `gap`, and no force). The
 // force acts along the common normal, F_i = +|f| n; the torques use the closest points (which lie
 // on one line along n, so any point of that line gives the same torques) as lever arms.
 KOKKOS_INLINE_FUNCTION VdwPairResult van_der_waals_pair(const VanDerWaals& law, Vec3 r, const EllipsoidFrame& ei,
@@ -129,7 +130,8 @@ KOKKOS_INLINE_FUNCTION VdwPairResult van_der_waals_pair(const VanDerWaals& law, 
       out.gap = sphere_gap;  // a lower bound of the true gap
       return out;
     }
-    const SurfaceGap g = minimum_surface_gap(r, ei, ej, warm_normal);
+    // Solved only as far as needed to know whether the gap is below h_max (no force beyond it).
+    const SurfaceGap g = minimum_surface_gap(r, ei, ej, warm_normal, law.h_max);
     n = g.normal;
     out.gap = g.gap;
     out.converged = g.converged;
