@@ -77,6 +77,16 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
       }
     Kokkos::deep_copy(sphere_pairs_, host);
   }
+  {
+    // The van der Waals shift at h_max of each pair of shapes, as the law computes it (same bits).
+    const int ns = shapes_.size();
+    vdw_cutoff_pi_ = View<double*>("vdw_cutoff_pi", ns * ns);
+    auto host = Kokkos::create_mirror_view(vdw_cutoff_pi_);
+    for (int a = 0; a < ns; ++a)
+      for (int b = 0; b < ns; ++b)
+        host(a * ns + b) = params_.vdw.cutoff_factor(shapes_.host(a).semi_axes, shapes_.host(b).semi_axes);
+    Kokkos::deep_copy(vdw_cutoff_pi_, host);
+  }
   update_bounding_radii();
   for (const Shape& s : shapes) max_bounding_radius_ = std::max(max_bounding_radius_, s.bounding_radius);
   if (params.vdw.hamaker > 0) max_bounding_radius_ += 0.5 * params.vdw.h_max;  // as update_bounding_radii
@@ -381,6 +391,8 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   kernel.vdw_normal = pair_vdw_normal_;
   kernel.vdw_force = pair_vdw_force_;
   kernel.cohesive = pair_cohesive_;
+  kernel.vdw_cutoff_pi = vdw_cutoff_pi_;
+  kernel.num_shapes = shapes_.size();
   // The sweeps are this step's, so they serve one evaluation.
   kernel.skip_apart = params_.skip_apart_pairs && sweeps_current_ && can_prove_apart();
   kernel.apart_test = apart_test();

@@ -177,6 +177,7 @@ class DemSolver {
   HertzMindlin law_;
   // Every shape a sphere and no cohesion: the closed-form pair kernel, and no stored frames.
   bool closed_form_spheres_ = false;
+  View<double*> vdw_cutoff_pi_;  // VanDerWaals::cutoff_factor per (shape_i, shape_j)
   View<SpherePair*> sphere_pairs_;  // closed-form spheres: per (shape_i, shape_j)
   NeighborList<ExecSpace> list_;
   View<double*> bounding_radius_;

@@ -33,6 +33,8 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   View<double* [3]> vdw_normal;
   View<double* [3]> vdw_force;  // with cohesion: the van der Waals part of the force on the first
   View<int*> cohesive;
+  View<double*> vdw_cutoff_pi;  // vdw.cutoff_factor per (shape_i, shape_j), num_shapes^2
+  int num_shapes = 0;
   // With skip_apart, pairs not active at the last evaluation that the list proves apart
   // (DemSolver::apart_test) are left unread.
   bool skip_apart = false;
@@ -145,7 +147,8 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
     Vec3 next_normal{}, cohesion_force{};
     if (cohesion() && in_range) {
       const VdwPairResult w =
-          van_der_waals_pair(vdw, r, frame(i), si.semi_axes, frame(j), sj.semi_axes, g, load3(vdw_normal, p));
+          van_der_waals_pair(vdw, r, frame(i), si.semi_axes, frame(j), sj.semi_axes, g, load3(vdw_normal, p),
+                             vdw_cutoff_pi(shape(i) * num_shapes + shape(j)));
       if (w.active) {
         f_i += w.force_i;
         t_i += w.torque_i;

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -443,6 +444,25 @@ TEST(VanDerWaals, VanishesContinuouslyAtCutoffAndWithoutHamaker) {
   EXPECT_TRUE(pg[3].contact.touching && pg[3].vdw.active);
   std::printf("[ h_max ] f(h_max (1 - e)) / (-f'(h_max) h_max e) at e = 1e-3, 1e-5, 1e-7: %.6f %.6f %.6f\n",
               got[0].force / (slope * hc * eps[0]), got[1].force / (slope * hc * eps[1]), got[2].force / (slope * hc * eps[2]));
+}
+
+// The pair kernel keeps Pi_i Pi_j at h_max per pair of shapes: the force from it is the law's,
+// unshifted(h) - unshifted(h_max), bit for bit (the build contracts no multiply-adds).
+TEST(VanDerWaals, KeptCutoffFactorGivesTheSameBits) {
+  const Vec3 prolate = fluidize::make_spheroid(50e-6, 2.5, 1349.5).semi_axes;
+  const Vec3 oblate = fluidize::make_spheroid(65e-6, 0.5, 1349.5).semi_axes;
+  const double kept = law_default.cutoff_factor(prolate, oblate);
+  int compared = 0;
+  for (double h = 0.3 * law_default.h_min; h < law_default.h_max; h *= 1.07)
+    for (double ecs : {3e-6, 2.5e-5, 4e-4}) {
+      const double direct = std::fmax(law_default.unshifted_force(h, ecs, prolate, oblate) -
+                                          law_default.unshifted_force(law_default.h_max, ecs, prolate, oblate),
+                                      0.0);
+      const double got = law_default.force_magnitude(h, ecs, prolate, oblate, kept);
+      EXPECT_EQ(std::memcmp(&direct, &got, sizeof got), 0) << "h " << h << " ecs " << ecs;
+      ++compared;
+    }
+  EXPECT_GT(compared, 100);
 }
 
 // ---- (g) default h_max ----

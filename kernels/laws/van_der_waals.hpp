@@ -42,14 +42,26 @@ struct VanDerWaals {
     return law(he, eta_chi_sigma, finite_size_factor(he, semi_axes_i) * finite_size_factor(he, semi_axes_j));
   }
 
+  // Pi_i Pi_j at the upper cut-off: a constant of the two shapes, which a caller may keep.
+  KOKKOS_INLINE_FUNCTION double cutoff_factor(Vec3 semi_axes_i, Vec3 semi_axes_j) const {
+    const double hc = kx::fmax(h_max, h_min);
+    return finite_size_factor(hc, semi_axes_i) * finite_size_factor(hc, semi_axes_j);
+  }
+
   // Force magnitude (> 0 attractive) between two particles at gap h with shape factor
   // eta_chi_sigma. Zero at and beyond h_max (and for a NaN gap), continuous at h_max.
-  KOKKOS_INLINE_FUNCTION double force_magnitude(double h, double eta_chi_sigma, Vec3 semi_axes_i,
-                                                Vec3 semi_axes_j) const {
+  // cutoff_pi = cutoff_factor(semi_axes_i, semi_axes_j): the shift at h_max from it is the same
+  // bits as from the semi-axes, without its six divisions per pair.
+  KOKKOS_INLINE_FUNCTION double force_magnitude(double h, double eta_chi_sigma, Vec3 semi_axes_i, Vec3 semi_axes_j,
+                                                double cutoff_pi) const {
     if (!(h < h_max) || hamaker == 0) return 0;
     const double shifted = unshifted_force(h, eta_chi_sigma, semi_axes_i, semi_axes_j) -
-                           unshifted_force(h_max, eta_chi_sigma, semi_axes_i, semi_axes_j);
+                           law(kx::fmax(h_max, h_min), eta_chi_sigma, cutoff_pi);
     return kx::fmax(shifted, 0.0);  // h_max <= h_min would otherwise give a repulsion
+  }
+  KOKKOS_INLINE_FUNCTION double force_magnitude(double h, double eta_chi_sigma, Vec3 semi_axes_i,
+                                                Vec3 semi_axes_j) const {
+    return force_magnitude(h, eta_chi_sigma, semi_axes_i, semi_axes_j, cutoff_factor(semi_axes_i, semi_axes_j));
   }
 
   // Flat wall: the pair law with the wall as a particle of infinite radii (W_j = 0, its Pi factor 1):
@@ -102,14 +114,16 @@ struct VdwPairResult {
 //   contact = this step's detect_contact(r, ei, ej, ...) result: when it is touching, h = h_min and
 //     the contact normal, contact point and Hertz radius (eta chi sigma = 2 R*) are used, so the
 //     force joins the separated branch continuously at contact;
-//   warm_normal = the previous step's result.normal (zero vector: cold start).
+//   warm_normal = the previous step's result.normal (zero vector: cold start);
+//   cutoff_pi = law.cutoff_factor(semi_axes_i, semi_axes_j) (the overload below computes it).
 // Separated pairs get the exact gap, closest points and curvature from minimum_surface_gap (a pair
 // shown farther apart than h_max gets a lower bound of its gap, `gap`, and no force). The
 // force acts along the common normal, F_i = +|f| n; the torques use the closest points (which lie
 // on one line along n, so any point of that line gives the same torques) as lever arms.
 KOKKOS_INLINE_FUNCTION VdwPairResult van_der_waals_pair(const VanDerWaals& law, Vec3 r, const EllipsoidFrame& ei,
                                                         Vec3 semi_axes_i, const EllipsoidFrame& ej, Vec3 semi_axes_j,
-                                                        const ContactGeometry& contact, Vec3 warm_normal) {
+                                                        const ContactGeometry& contact, Vec3 warm_normal,
+                                                        double cutoff_pi) {
   VdwPairResult out;
   out.normal = warm_normal;
   if (law.hamaker == 0) return out;
@@ -118,7 +132,7 @@ KOKKOS_INLINE_FUNCTION VdwPairResult van_der_waals_pair(const VanDerWaals& law, 
   if (contact.touching) {
     n = contact.normal;
     out.gap = -contact.overlap;
-    magnitude = law.force_magnitude(-contact.overlap, 2 * contact.radius, semi_axes_i, semi_axes_j);
+    magnitude = law.force_magnitude(-contact.overlap, 2 * contact.radius, semi_axes_i, semi_axes_j, cutoff_pi);
     lever_i = contact.point;
     lever_j = contact.point - r;
   } else {
@@ -135,7 +149,7 @@ KOKKOS_INLINE_FUNCTION VdwPairResult van_der_waals_pair(const VanDerWaals& law, 
     n = g.normal;
     out.gap = g.gap;
     out.converged = g.converged;
-    magnitude = law.force_magnitude(g.gap, g.curvature_factor, semi_axes_i, semi_axes_j);
+    magnitude = law.force_magnitude(g.gap, g.curvature_factor, semi_axes_i, semi_axes_j, cutoff_pi);
     lever_i = g.point_i;
     lever_j = g.point_j - r;
   }
@@ -145,6 +159,13 @@ KOKKOS_INLINE_FUNCTION VdwPairResult van_der_waals_pair(const VanDerWaals& law, 
   out.torque_i = cross(lever_i, out.force_i);
   out.torque_j = cross(lever_j, -out.force_i);
   return out;
+}
+
+KOKKOS_INLINE_FUNCTION VdwPairResult van_der_waals_pair(const VanDerWaals& law, Vec3 r, const EllipsoidFrame& ei,
+                                                        Vec3 semi_axes_i, const EllipsoidFrame& ej, Vec3 semi_axes_j,
+                                                        const ContactGeometry& contact, Vec3 warm_normal) {
+  return van_der_waals_pair(law, r, ei, semi_axes_i, ej, semi_axes_j, contact, warm_normal,
+                            law.cutoff_factor(semi_axes_i, semi_axes_j));
 }
 
 struct VdwWallResult {
