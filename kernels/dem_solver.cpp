@@ -45,7 +45,7 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
       shapes_(shapes),
       particles_(particles),
       law_(params.material),
-      closed_form_spheres_(all_spheres(shapes) && !(params.vdw.hamaker > 0 && params.vdw.h_max > 0)) {
+      closed_form_spheres_(all_spheres(shapes)) {
   if (!(params.dt > 0)) throw std::invalid_argument("DEM time step must be positive");
   if (!(params.skin > 0)) throw std::invalid_argument("Verlet skin must be positive");
   timers_.enabled = Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible;
@@ -73,7 +73,8 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
     for (int a = 0; a < ns; ++a)
       for (int b = 0; b < ns; ++b) {
         const double ra = shapes_.host(a).semi_axes.x, rb = shapes_.host(b).semi_axes.x;
-        host(a * ns + b) = {ra * rb / (ra + rb), effective_mass(shapes_.host(a), shapes_.host(b))};
+        host(a * ns + b) = {ra * rb / (ra + rb), effective_mass(shapes_.host(a), shapes_.host(b)),
+                            params_.vdw.cutoff_factor(shapes_.host(a).semi_axes, shapes_.host(b).semi_axes)};
       }
     Kokkos::deep_copy(sphere_pairs_, host);
   }
@@ -336,6 +337,9 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
   SpherePairForces<memory_space> kernel(pair_kernel_inputs());
   kernel.sphere_pairs = sphere_pairs_;
   kernel.num_shapes = shapes_.size();
+  kernel.vdw = params_.vdw;
+  kernel.cohesive = pair_cohesive_;
+  kernel.vdw_force = pair_vdw_force_;
 #if FLUIDIZE_HOST_LANES
   if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, memory_space>::accessible) {
     if (params_.host_simd) {

@@ -1,12 +1,15 @@
 #pragma once
-// The pair kernel of all-sphere systems without cohesion: the closed-form contact of
-// detect_sphere_contact written out, so that a pair carries no ContactGeometry (zero-filling it
-// was a tenth of the sphere step) and no van der Waals buffers, which stay at their zero
-// allocation. On the host the contact law runs lanes::width contacts at a time
-// (kernels/laws/contact_load_lanes.hpp) over chunks of pairs, with the scalar law's bits.
+// The pair kernel of all-sphere systems: the closed-form contact of detect_sphere_contact written
+// out, so that a pair carries no ContactGeometry (zero-filling it was a tenth of the sphere step).
+// With cohesion, the van der Waals law of kernels/laws/van_der_waals.hpp in closed form too: the
+// gap of two spheres is that of their centres less the radii, along the line of centres, with
+// eta chi sigma = 2 R*; a central force, so no torque. On the host the contact law runs
+// lanes::width contacts at a time (kernels/laws/contact_load_lanes.hpp) over chunks of pairs,
+// with the scalar law's bits.
 #include "core/domain.hpp"
 #include "core/lanes.hpp"
 #include "kernels/laws/contact_load_lanes.hpp"
+#include "kernels/laws/van_der_waals.hpp"
 #include "kernels/pair_record.hpp"
 
 namespace fluidize {
@@ -23,6 +26,13 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
 
   View<SpherePair*> sphere_pairs;  // per (shape_i, shape_j)
   int num_shapes = 0;
+  // Cohesion (off with the default hamaker = 0): the pairs held within h_max and the van der
+  // Waals part of each pair's force, as the spheroid kernel keeps them.
+  VanDerWaals vdw;
+  View<int*> cohesive;
+  View<double* [3]> vdw_force;
+
+  KOKKOS_INLINE_FUNCTION bool cohesion() const { return vdw.hamaker > 0 && vdw.h_max > 0; }
 
   // A touching pair's geometry, or false (and the pair's buffers cleared) if it is apart.
   struct Touch {
@@ -52,6 +62,34 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
     return sphere_pairs(shape(first(p)) * num_shapes + shape(second(p)));
   }
 
+  // The van der Waals force on i at gap h (-overlap in contact) along the unit normal i -> j.
+  KOKKOS_INLINE_FUNCTION Vec3 attraction(int p, double gap, Vec3 normal) const {
+    const SpherePair& c = constants(p);
+    return vdw.force_magnitude(gap, 2 * c.radius, table(shape(first(p))).semi_axes,
+                               table(shape(second(p))).semi_axes, c.cutoff_pi) *
+           normal;
+  }
+
+  // A touching pair's load with its van der Waals part added (the contact's, h = h_min).
+  KOKKOS_INLINE_FUNCTION void add_attraction(int p, double overlap, Vec3 normal, PairLoad& load) const {
+    const Vec3 f = attraction(p, -overlap, normal);
+    load.force_i += f;
+    cohesive(p) = 0;
+    store3(vdw_force, p, f);
+  }
+
+  // A pair apart (its contact buffers already cleared): held by cohesion within h_max, else its
+  // van der Waals buffers cleared if they were set.
+  KOKKOS_INLINE_FUNCTION void hold_apart(int p, Vec3 r, double distance, double overlap) const {
+    const bool was_cohesive = cohesive(p) != 0;
+    const Vec3 f = distance > 0 && -overlap < vdw.h_max ? attraction(p, -overlap, r / distance) : Vec3{};
+    const bool held = f.x != 0 || f.y != 0 || f.z != 0;
+    if (!held && !was_cohesive) return;
+    cohesive(p) = held ? 1 : 0;
+    store3(vdw_force, p, f);
+    record.store_load(p, {f, Vec3{}, Vec3{}, 0.0});
+  }
+
   // Everything but the load itself, which the caller stores.
   KOKKOS_FORCEINLINE_FUNCTION void mark_touching(int p, double overlap) const {
     // The GP roots of a sphere contact are never solved for: the history keeps them at 0.
@@ -63,13 +101,17 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
 
   KOKKOS_INLINE_FUNCTION void operator()(const int p) const {
     Touch t;
-    if (!touch(p, t)) return;
+    if (!touch(p, t)) {
+      if (cohesion()) hold_apart(p, t.r, kx::sqrt(norm2(t.r)), t.overlap);
+      return;
+    }
     const int i = first(p), j = second(p);
     const SpherePair& pair = constants(p);
     Vec3 spring = load3(record.tangential, p);
-    const PairLoad load =
+    PairLoad load =
         contact_load(law, t.overlap, pair.radius, t.normal, t.point, t.r, pair.mass, load3(v, i), load3(v, j),
                      load3(omega, i), load3(omega, j), spring, dt);
+    if (cohesion()) add_attraction(p, t.overlap, t.normal, load);
     store3(record.tangential, p, spring);
     approach.note(load.approach_speed);
     mark_touching(p, t.overlap);
@@ -117,6 +159,11 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
       num_apart += 1 - touches[n];
     }
     for (int a = 0; a < num_apart; ++a) record.separated(apart[a], record.touching(apart[a]) != 0);
+    if (cohesion())
+      for (int a = 0; a < num_apart; ++a) {
+        const int n = apart[a] - begin;
+        hold_apart(apart[a], Vec3{rx[n], ry[n], rz[n]}, distance[n], overlap[n]);
+      }
     contact_lanes::ContactInput in[chunk_size / lanes::width];
     for (int c = 0; c < count; ++c) {
       const int p = touching[c], n = p - begin;
@@ -140,9 +187,10 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
         store3(record.tangential, p, lanes::lane(in[g].tangential, k));
         approach.note(load.approach_speed[k]);
         mark_touching(p, in[g].overlap[k]);
-        record.store_load(
-            p, {lanes::lane(load.force_i, k), lanes::lane(load.torque_i, k), lanes::lane(load.torque_j, k),
-                load.approach_speed[k]});
+        PairLoad pair_load{lanes::lane(load.force_i, k), lanes::lane(load.torque_i, k), lanes::lane(load.torque_j, k),
+                           load.approach_speed[k]};
+        if (cohesion()) add_attraction(p, in[g].overlap[k], lanes::lane(in[g].normal, k), pair_load);
+        record.store_load(p, pair_load);
       }
     }
   }

@@ -641,9 +641,10 @@ TEST(DemPhysics, HostSimdLanesRunTheScalarTrajectoryBitwise) {
   const double d = 1e-4;
   const std::vector<Shape> mixed = mixed_shapes(d);
   const std::vector<Shape> spheres = {make_spheroid(d, 1.0, density), make_spheroid(0.7 * d, 1.0, density)};
-  // Mixed shapes without and with cohesion (the spheroid pair kernel), spheres alone (the
-  // closed-form sphere kernel).
-  const std::vector<std::pair<std::vector<Shape>, double>> cases = {{mixed, 0.0}, {mixed, 2.1e-21}, {spheres, 0.0}};
+  // Mixed shapes without and with cohesion (the spheroid pair kernel), spheres alone without and
+  // with cohesion (the closed-form sphere kernel).
+  const std::vector<std::pair<std::vector<Shape>, double>> cases = {
+      {mixed, 0.0}, {mixed, 2.1e-21}, {spheres, 0.0}, {spheres, 2.1e-21}};
   for (const auto& [shapes, hamaker] : cases) {
     const ThrownBed bed = thrown_bed(shapes, d, hamaker);
     DemParameters scalar_p = bed.params;
