@@ -17,7 +17,9 @@ std::string dem_guard_failure(const DemDiagnostics& d, const DemSolver<Kokkos::D
     os << "two surfaces met at " << d.max_approach_speed << " m/s, faster than the " << b.guard_speed
        << " m/s this time step is checked for (twice the " << b.resolved_speed
        << " m/s it resolves; the step was sized for an approach speed of " << b.impact_speed << " m/s, "
-       << (c.time.approach_speed ? "time.approach_speed" : "the fall from the top of the insertion region")
+       << (c.time.approach_speed            ? "time.approach_speed"
+           : c.time.approach_speed_from_gas ? "time.approach_speed: gas"
+                                            : "the fall from the top of the insertion region")
        << "). Set time.approach_speed to at least " << d.max_approach_speed << " m/s"
        << (c.time.dt ? " and check time.dt against the bound it derives" : "") << ".";
   } else if (non_finite) {

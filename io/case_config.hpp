@@ -57,6 +57,9 @@ struct TimeConfig {
   // The largest normal approach speed of two surfaces the step is sized for [m/s]; unset: the
   // fall from the top of the insertion region plus insertion.initial_speed.
   std::optional<double> approach_speed;
+  // time.approach_speed: gas: the speed the gas lets particles reach (see gas_approach_speed), at
+  // most the fall's.
+  bool approach_speed_from_gas = false;
   double end_time = 1.0;   // [s]
 };
 
@@ -125,6 +128,7 @@ struct DerivedConfig {
   double insertion_bottom = 0;   // the z range of inserted centres as used [m]
   double insertion_top = 0;
   double fall_speed = 0;         // of a fall from insertion_top, plus insertion.initial_speed [m/s]
+  double gas_approach_speed = 0; // with time.approach_speed: gas, the gas's bound [m/s]
   TimeStepBounds time_step;      // at time.approach_speed, else at fall_speed
   double dt = 0;                 // the DEM time step [s]: time.dt, or safety_factor x the bound
   double h_max = 0;              // the van der Waals upper cut-off [m]; 0 without cohesion

@@ -529,7 +529,17 @@ TimeConfig read_time(const Section& top) {
   TimeConfig t;
   if (auto dt = s.get("dt")) t.dt = dt->number(positive());
   s.read("safety_factor", t.safety_factor, above_up_to(0, 1));
-  if (auto v = s.get("approach_speed")) t.approach_speed = v->number(above_up_to(0, 1000));
+  if (auto v = s.get("approach_speed")) {
+    const std::string word = v->node().IsScalar() ? v->node().Scalar() : "";
+    char* end = nullptr;
+    const bool numeric = !word.empty() && (std::strtod(word.c_str(), &end), *end == '\0');
+    if (word == "gas")
+      t.approach_speed_from_gas = true;
+    else if (!numeric && !word.empty() && !is_yaml_non_finite(word))
+      v->fail("expected a speed in m/s or gas, got '" + word + "'");
+    else
+      t.approach_speed = v->number(above_up_to(0, 1000));
+  }
   t.end_time = s.require("end_time").number(positive());
   s.check_keys();
   return t;
@@ -909,6 +919,21 @@ void check_step_counts(const std::string& source, const CaseConfig& c, double dt
               format_number(hold) + " s is more than " + format_number(max_step_count) + " gas steps");
 }
 
+// time.approach_speed: gas. A particle moves through the gas no faster than its terminal speed,
+// which is at most the Stokes speed of its volume-equivalent sphere (of all bodies of one volume
+// the sphere has the least Stokes drag, and drag only grows with Re); the gas carries particles
+// at up to about twice the superficial velocity (measured in a slugging 50 um cohesive bed at
+// 2 U_mb: the fastest approach was 2.06 U). So u_Stokes of the fastest-settling kind + 2 U_max.
+double gas_approach_speed(const CaseConfig& c) {
+  double stokes = 0;
+  for (const ParticleKindConfig& k : c.particles)
+    stokes = std::max(stokes, (k.density - c.gas.density) * norm(c.gravity) * k.diameter * k.diameter /
+                                  (18 * c.gas.viscosity));
+  double u_max = c.gas.superficial_velocity;
+  for (double u : c.gas.sweep_velocities) u_max = std::max(u_max, u);
+  return stokes + 2 * u_max;
+}
+
 // Shapes, the insertion region, the time step and its bounds (the fastest impact: a fall from the
 // top of the insertion region plus the initial speed), h_max, and the gas step.
 DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
@@ -937,7 +962,13 @@ DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
     fail_at(source, "gravity",
             "a fall from the top of the insertion region (with insertion.initial_speed) reaches " +
                 format_number(d.fall_speed) + " m/s, above 1000 m/s; or set time.approach_speed");
-  const double impact = c.time.approach_speed ? *c.time.approach_speed : d.fall_speed;
+  double impact = c.time.approach_speed ? *c.time.approach_speed : d.fall_speed;
+  if (c.time.approach_speed_from_gas) {
+    if (!c.gas.enabled)
+      fail_at(source, "time.approach_speed", "'gas' takes the speed from the gas section, and this case has none");
+    d.gas_approach_speed = gas_approach_speed(c);
+    impact = std::min(d.fall_speed, d.gas_approach_speed);
+  }
   check_shapes_representable(source, c, d.shapes);
   d.time_step = time_step_bounds(d.shapes, c.material, impact);
   if (!(std::isnormal(d.time_step.critical_time) && d.time_step.critical_time > 0))  // impact is finite here

@@ -362,7 +362,9 @@ TEST(CaseFile, OutOfRangeValuesAreNamed) {
   EXPECT_ERROR(with("end_time: 0.5", "end_time: 0.5\n  approach_speed: 0"),
                "case.yaml: time.approach_speed: must be > 0 and <= 1000, got 0");
   EXPECT_ERROR(with("end_time: 0.5", "end_time: 0.5\n  approach_speed: fast"),
-               "case.yaml: time.approach_speed: expected a number, got 'fast'");
+               "case.yaml: time.approach_speed: expected a speed in m/s or gas, got 'fast'");
+  EXPECT_ERROR(with("end_time: 0.5", "end_time: 0.5\n  approach_speed: gas"),
+               "case.yaml: time.approach_speed: 'gas' takes the speed from the gas section, and this case has none");
   EXPECT_ERROR(kMinimal + "output:\n  snapshot_interval: -1\n",
                "case.yaml: output.snapshot_interval: must be >= 0, got -1");
   EXPECT_ERROR(kMinimal + "settle:\n  check_interval: -0.01\n",
@@ -657,6 +659,17 @@ TEST(CaseFile, TheReaderDerivesTimeStepCutoffAndGasStep) {
   EXPECT_TRUE(slow.derived.time_step.rayleigh_governs());
   EXPECT_DOUBLE_EQ(slow.derived.dt, 0.2 * slow.derived.time_step.rayleigh_time);
   EXPECT_GT(slow.derived.dt, d.dt);
+  // From the gas: the Stokes speed of the particle (1 mm: 41 m/s, so the fall governs) ...
+  const CaseConfig coarse = parse_case(with("end_time: 0.5", "end_time: 0.5\n  approach_speed: gas", gas), "x");
+  EXPECT_DOUBLE_EQ(coarse.derived.time_step.impact_speed, d.fall_speed);
+  // ... and at 50 um (1349.5 kg/m^3 in air) 0.102 m/s, plus twice the superficial velocity.
+  const std::string fine_case = with("diameter: 1.0e-3", "diameter: 5.0e-5",
+                                with("cells: [4, 1, 40]", "cells: [4, 1, 40]\n  superficial_velocity: 0.02", gas));
+  const CaseConfig fine_gas = parse_case(with("end_time: 0.5", "end_time: 0.5\n  approach_speed: gas", fine_case), "x");
+  const double stokes = (1349.5 - 1.205) * 9.81 * 25e-10 / (18 * 1.8e-5);
+  EXPECT_NEAR(stokes, 0.102, 0.001);
+  EXPECT_DOUBLE_EQ(fine_gas.derived.gas_approach_speed, stokes + 2 * 0.02);
+  EXPECT_DOUBLE_EQ(fine_gas.derived.time_step.impact_speed, std::min(fine_gas.derived.fall_speed, stokes + 0.04));
   // For 1 mm particles the force is below 1 % of the weight from 2 h_min on: h_max = 2 h_min.
   EXPECT_DOUBLE_EQ(d.h_max, 2e-9);
   EXPECT_DOUBLE_EQ(d.gas_dt, 50 * d.dt);

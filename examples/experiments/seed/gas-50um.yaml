@@ -30,6 +30,9 @@ insertion:
   region_top: 1.32e-2
 time:
   end_time: 0.3
+  # Contacts in the fluidized bed are slower than the pour's: the step is sized for the gas's
+  # bound (Stokes speed + 2 U, 0.10-0.18 m/s at 50 um), guarded (docs/case-file.md, time).
+  approach_speed: gas
 output:
   timeseries_interval: 0.0005
   checkpoint_interval: 0.005
