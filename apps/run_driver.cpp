@@ -87,6 +87,12 @@ class CaseRun {
   const Coupler* gas_for_snapshot() const { return coupler_ && record_.active ? &*coupler_ : nullptr; }
   TimeseriesRow row() const;
   void start_gas_now();
+  // A pour in still gas (gas on from the start at U = 0, no sweep): the particles fall at their
+  // terminal speed, and the run ends once they are at rest, as a pour without gas does.
+  bool pours_in_still_gas() const {
+    return coupler_ && config_.gas.start == GasStart::immediately && config_.gas.superficial_velocity == 0 &&
+           config_.gas.sweep_velocities.empty();
+  }
   bool after_gas_step();
   void end_level_if_steady();
   bool check(bool gas_step);
@@ -349,8 +355,8 @@ int CaseRun::loop() {
       if (step % cadence_.check == 0 || step == cadence_.end || gas_step) {
         if (!check(gas_step)) break;
         progress.update(step - first_step_, solver_.time(), diag_, settle_.energy_per_weight(diag_));
-        if (!record_.active && settle_.at_rest(solver_.time(), diag_)) {
-          if (!coupler_) {
+        if ((!record_.active || pours_in_still_gas()) && settle_.at_rest(solver_.time(), diag_)) {
+          if (!coupler_ || pours_in_still_gas()) {
             status_ = "settled";
             break;
           }

@@ -190,6 +190,7 @@ add_cli_script_test(cli_forces_compare forces_compare.sh ${CMAKE_CURRENT_SOURCE_
                     ${_tiny})
 add_cli_script_test(cli_run_one_run_per_directory one_run_per_directory.sh ${_tiny}
                     ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-cohesive-packing.yaml)
+add_cli_script_test(cli_run_still_gas_pour still_gas_pour.sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/still-gas-pour.yaml)
 add_cli_script_test(cli_run_full_disk full_disk.sh ${_tiny})
 set_tests_properties(cli_run_full_disk PROPERTIES SKIP_RETURN_CODE 77)
 add_cli_script_test(cli_run_damaged_checkpoint_refused damaged_checkpoint_refused.sh $<TARGET_FILE:damage_checkpoint>
@@ -230,4 +231,5 @@ add_test(NAME cli_run_approach_speed_guard COMMAND "${CMAKE_COMMAND}" -DCMD=$<TA
 set_property(TEST cli_run_kill_and_restart_loop cli_experiment_grid cli_experiment_resume cli_structure_outputs
                   cli_gas_sweep_hold_run_identical_restart cli_gas_sweep_hold_run_identical_threads
                   cli_gas_hold_run_identical_restart cli_gas_hold_run_identical_threads cli_bench_tiled_bed_coupled
+                  cli_run_still_gas_pour
              APPEND PROPERTY LABELS long_cli)
