@@ -134,9 +134,9 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         scalar_load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, effective_mass(si, sj),
                                    load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
         load = &scalar_load;
+        approach.note(scalar_load.approach_speed);  // a lane group notes its fastest at once
       }
       store3(record.tangential, p, spring);
-      approach.note(load->approach_speed);
       f_i = load->force_i;
       t_i = load->torque_i;
       t_j = load->torque_j;
@@ -202,6 +202,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
     }
     // Out of the loop: ContactGeometry's initialisers would zero-fill it once per group.
     ContactGeometry g[lanes::width];
+    lanes::Real fastest = simd::broadcast<lanes::Real>(0.0);  // approach speeds, noted once per chunk
     for (int first_lane = 0; first_lane < count; first_lane += lanes::width) {
       const int n = count - first_lane < lanes::width ? count - first_lane : lanes::width;
       const int* pairs = to_solve + first_lane;
@@ -230,6 +231,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         for (int k = 0; k < lanes::width; ++k)
           if (k >= n || !g[k].touching) contact_lanes::copy_lane(c, k, touching);
         const contact_lanes::LoadLanes loads = contact_loads(law, c, dt);
+        fastest = simd::max_with(fastest, loads.approach_speed);  // idle lanes repeat a touching one
         for (int k = 0; k < n; ++k) {
           const PairLoad load{lanes::lane(loads.force_i, k), lanes::lane(loads.torque_i, k),
                               lanes::lane(loads.torque_j, k), loads.approach_speed[k]};
@@ -239,6 +241,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         for (int k = 0; k < n; ++k) flags += finish(pairs[k], r[first_lane + k], g[k], true);
       }
     }
+    approach.note(contact_lanes::fastest(fastest));
   }
   int num_chunks() const { return (num_pairs + chunk_size - 1) / chunk_size; }
 #endif

@@ -180,12 +180,13 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
     if (count % lanes::width)
       for (int k = count % lanes::width; k < lanes::width; ++k)
         contact_lanes::copy_lane(in[count / lanes::width], k, 0);
+    lanes::Real fastest = simd::broadcast<lanes::Real>(0.0);  // approach speeds, noted once per chunk
     for (int g = 0; g * lanes::width < count; ++g) {
       const contact_lanes::LoadLanes load = contact_loads(law, in[g], dt);
+      fastest = simd::max_with(fastest, load.approach_speed);  // idle lanes repeat a contact of the chunk
       for (int k = 0; k < lanes::width && g * lanes::width + k < count; ++k) {
         const int p = touching[g * lanes::width + k];
         store3(record.tangential, p, lanes::lane(in[g].tangential, k));
-        approach.note(load.approach_speed[k]);
         mark_touching(p, in[g].overlap[k]);
         PairLoad pair_load{lanes::lane(load.force_i, k), lanes::lane(load.torque_i, k), lanes::lane(load.torque_j, k),
                            load.approach_speed[k]};
@@ -193,6 +194,7 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
         record.store_load(p, pair_load);
       }
     }
+    approach.note(contact_lanes::fastest(fastest));
   }
   int num_chunks() const { return (num_pairs + chunk_size - 1) / chunk_size; }
 #endif

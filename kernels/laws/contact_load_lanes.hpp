@@ -48,6 +48,13 @@ inline void set_contact_lane(ContactInput& c, int k, const PairKernelInputs<Memo
 
 using LoadLanes = PairLoadOf<lanes::Vec3>;
 
+// The largest of a lane group's values.
+inline double fastest(const lanes::Real& x) {
+  double m = x[0];
+  for (int k = 1; k < lanes::width; ++k) m = x[k] > m ? x[k] : m;
+  return m;
+}
+
 }  // namespace contact_lanes
 
 // contact_load for the lanes of c (the law itself is written once, in kernels/laws/hertz_mindlin.hpp).
