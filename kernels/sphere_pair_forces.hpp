@@ -79,12 +79,12 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
   }
 
   // A pair apart (its contact buffers already cleared): held by cohesion within h_max, else its
-  // van der Waals buffers cleared if they were set.
-  KOKKOS_INLINE_FUNCTION void hold_apart(int p, Vec3 r, double distance, double overlap) const {
+  // van der Waals buffers cleared if they were set (held, or touching at the last evaluation).
+  KOKKOS_INLINE_FUNCTION void hold_apart(int p, Vec3 r, double distance, double overlap, bool was_touching) const {
     const bool was_cohesive = cohesive(p) != 0;
     const Vec3 f = distance > 0 && -overlap < vdw.h_max ? attraction(p, -overlap, r / distance) : Vec3{};
     const bool held = f.x != 0 || f.y != 0 || f.z != 0;
-    if (!held && !was_cohesive) return;
+    if (!held && !was_cohesive && !was_touching) return;
     cohesive(p) = held ? 1 : 0;
     store3(vdw_force, p, f);
     record.store_load(p, {f, Vec3{}, Vec3{}, 0.0});
@@ -101,8 +101,9 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
 
   KOKKOS_INLINE_FUNCTION void operator()(const int p) const {
     Touch t;
+    const bool was_touching = record.touching(p) != 0;
     if (!touch(p, t)) {
-      if (cohesion()) hold_apart(p, t.r, kx::sqrt(norm2(t.r)), t.overlap);
+      if (cohesion()) hold_apart(p, t.r, kx::sqrt(norm2(t.r)), t.overlap, was_touching);
       return;
     }
     const int i = first(p), j = second(p);
@@ -158,12 +159,14 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
       count += touches[n];
       num_apart += 1 - touches[n];
     }
-    for (int a = 0; a < num_apart; ++a) record.separated(apart[a], record.touching(apart[a]) != 0);
-    if (cohesion())
-      for (int a = 0; a < num_apart; ++a) {
+    for (int a = 0; a < num_apart; ++a) {
+      const bool was_touching = record.touching(apart[a]) != 0;
+      record.separated(apart[a], was_touching);
+      if (cohesion()) {
         const int n = apart[a] - begin;
-        hold_apart(apart[a], Vec3{rx[n], ry[n], rz[n]}, distance[n], overlap[n]);
+        hold_apart(apart[a], Vec3{rx[n], ry[n], rz[n]}, distance[n], overlap[n], was_touching);
       }
+    }
     contact_lanes::ContactInput in[chunk_size / lanes::width];
     for (int c = 0; c < count; ++c) {
       const int p = touching[c], n = p - begin;

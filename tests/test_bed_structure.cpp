@@ -333,6 +333,32 @@ TEST(ParticleForceParts, ATouchingPairSplitsIntoHertzAndVanDerWaalsAtContact) {
   for (int k = 0; k < 2; ++k) EXPECT_LE(norm(got.contact[k] + got.cohesion[k] - got.total[k]), 1e-12 * hertz);
 }
 
+// A touching pair thrown apart: once beyond h_max nothing of its contact or its cohesion stays
+// in the force parts, also when one step takes it from contact to beyond h_max (a short h_max and
+// a long step, as for coarse particles: h_max = 2 h_min at 1 mm).
+TEST(ParticleForceParts, APairThatPartsBeyondTheCutoffKeepsNoForce) {
+  DemParameters p = cohesive_box(2.1e-21);
+  p.vdw.h_max = 1.5e-9;
+  p.dt = 2e-8;  // 0.1 m/s apart: 2 nm a step
+  const Shape s = make_spheroid(d, 1.0, 1349.5);
+  const double overlap = 1e-5 * d;
+  Solver solver(p, {s},
+                fluidize::testing::make_particles({{0, {20 * d, 20 * d, 20 * d}, Quat{}, {-0.05, 0, 0}, {}},
+                                                   {0, {20 * d + d - overlap, 20 * d, 20 * d}, Quat{}, {0.05, 0, 0}, {}}}));
+  solver.initialize();
+  EXPECT_GT(norm(parts_of(solver).cohesion[0]), 0.0) << "touching: attracted at h_min";
+  for (int k = 0; k < 250; ++k) solver.step();  // 0.1 m/s apart for 5 us: 0.5 um, beyond h_max
+  const auto end = fluidize::testing::read_back(solver.particles());
+  ASSERT_GT(norm(end.position[1] - end.position[0]) - d, 2 * p.vdw.h_max);
+  ASSERT_EQ(solver.num_candidate_pairs(), 1) << "still a candidate, so the kernel evaluates it apart";
+  const Parts got = parts_of(solver);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(norm(got.cohesion[k]), 0.0) << "particle " << k;
+    EXPECT_EQ(norm(got.contact[k]), 0.0) << "particle " << k;
+    EXPECT_EQ(got.held[k], 0);
+  }
+}
+
 TEST(ParticleForceParts, TheFloorsAttractionIsCohesionNotContact) {
   DemParameters p = cohesive_box(2.1e-21);
   p.gravity = {0, 0, -9.81};
