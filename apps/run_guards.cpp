@@ -14,12 +14,13 @@ std::string dem_guard_failure(const DemDiagnostics& d, const DemSolver<Kokkos::D
   std::ostringstream os;
   os << "run stopped at step " << solver.step_count() << " (t = " << solver.time() << " s): ";
   if (too_fast && !non_finite) {
+    const std::string& source = c.derived.approach_speed_source;
     os << "two surfaces met at " << d.max_approach_speed << " m/s, faster than the " << b.guard_speed
        << " m/s this time step is checked for (twice the " << b.resolved_speed
-       << " m/s it resolves; the step was sized for an approach speed of " << b.impact_speed << " m/s, "
-       << (c.time.approach_speed            ? "time.approach_speed"
-           : c.time.approach_speed_from_gas ? "time.approach_speed: gas"
-                                            : "the fall from the top of the insertion region")
+       << " m/s it resolves; the step was sized for an approach speed of " << b.impact_speed << " m/s: "
+       << (source == "fall" ? "the fall from the top of the insertion region"
+           : source == "gas" ? "time.approach_speed: gas"
+                             : "time.approach_speed")
        << "). Set time.approach_speed to at least " << d.max_approach_speed << " m/s"
        << (c.time.dt ? " and check time.dt against the bound it derives" : "") << ".";
   } else if (non_finite) {

@@ -46,9 +46,7 @@ JsonObject run_summary(const RunSummaryInput& in, const RunEnd& end) {
   ts.set("rayleigh_time_s", pc.bounds.rayleigh_time)
       .set("hertz_time_s", pc.bounds.hertz_time)
       .set("impact_speed_m_s", pc.bounds.impact_speed)
-      .set("approach_speed_source", in.config.time.approach_speed            ? "time.approach_speed"
-                                    : in.config.time.approach_speed_from_gas ? "gas"
-                                                                             : "fall")
+      .set("approach_speed_source", in.config.derived.approach_speed_source)
       .set("governed_by", pc.bounds.rayleigh_governs() ? "rayleigh_time" : "hertz_time")
       .set("resolved_approach_speed_m_s", pc.bounds.resolved_speed)
       .set("guard_approach_speed_m_s", pc.bounds.guard_speed)

@@ -129,6 +129,8 @@ struct DerivedConfig {
   double insertion_top = 0;
   double fall_speed = 0;         // of a fall from insertion_top, plus insertion.initial_speed [m/s]
   double gas_approach_speed = 0; // with time.approach_speed: gas, the gas's bound [m/s]
+  // What sized the step: "time.approach_speed" (a number), "gas" or "fall" (summary.json's words).
+  std::string approach_speed_source = "fall";
   TimeStepBounds time_step;      // at time.approach_speed, else at fall_speed
   double dt = 0;                 // the DEM time step [s]: time.dt, or safety_factor x the bound
   double h_max = 0;              // the van der Waals upper cut-off [m]; 0 without cohesion

@@ -962,8 +962,13 @@ DerivedConfig derive_case(const std::string& source, const CaseConfig& c) {
     fail_at(source, "gravity",
             "a fall from the top of the insertion region (with insertion.initial_speed) reaches " +
                 format_number(d.fall_speed) + " m/s, above 1000 m/s; or set time.approach_speed");
-  double impact = c.time.approach_speed ? *c.time.approach_speed : d.fall_speed;
+  double impact = d.fall_speed;
+  if (c.time.approach_speed) {
+    impact = *c.time.approach_speed;
+    d.approach_speed_source = "time.approach_speed";
+  }
   if (c.time.approach_speed_from_gas) {
+    d.approach_speed_source = "gas";
     if (!c.gas.enabled)
       fail_at(source, "time.approach_speed", "'gas' takes the speed from the gas section, and this case has none");
     d.gas_approach_speed = gas_approach_speed(c);

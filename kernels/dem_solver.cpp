@@ -73,8 +73,7 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
     for (int a = 0; a < ns; ++a)
       for (int b = 0; b < ns; ++b) {
         const double ra = shapes_.host(a).semi_axes.x, rb = shapes_.host(b).semi_axes.x;
-        host(a * ns + b) = {ra * rb / (ra + rb), effective_mass(shapes_.host(a), shapes_.host(b)),
-                            params_.vdw.cutoff_factor(shapes_.host(a).semi_axes, shapes_.host(b).semi_axes)};
+        host(a * ns + b) = {ra * rb / (ra + rb), effective_mass(shapes_.host(a), shapes_.host(b))};
       }
     Kokkos::deep_copy(sphere_pairs_, host);
   }
@@ -338,6 +337,7 @@ void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
   kernel.sphere_pairs = sphere_pairs_;
   kernel.num_shapes = shapes_.size();
   kernel.vdw = params_.vdw;
+  kernel.vdw_cutoff_pi = vdw_cutoff_pi_;
   kernel.cohesive = pair_cohesive_;
   kernel.vdw_force = pair_vdw_force_;
 #if FLUIDIZE_HOST_LANES

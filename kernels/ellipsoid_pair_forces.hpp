@@ -134,7 +134,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         scalar_load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, effective_mass(si, sj),
                                    load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
         load = &scalar_load;
-        approach.note(scalar_load.approach_speed);  // a lane group notes its fastest at once
+        approach.note(scalar_load.approach_speed);  // lanes note their chunk's fastest at once
       }
       store3(record.tangential, p, spring);
       f_i = load->force_i;

@@ -9,12 +9,11 @@
 
 namespace fluidize {
 
-// Constants of a contact between two sphere shapes: the Hertz radius R* = R_i R_j / (R_i + R_j),
-// the effective mass m_ij and, with cohesion, VanDerWaals::cutoff_factor of the two.
+// Constants of a contact between two sphere shapes: the Hertz radius R* = R_i R_j / (R_i + R_j)
+// and the effective mass m_ij.
 struct SpherePair {
   double radius = 0;
   double mass = 0;
-  double cutoff_pi = 0;
 };
 
 // What a touching pair's contact law puts on its two particles (one pair, or a lane of pairs).

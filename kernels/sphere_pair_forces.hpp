@@ -29,6 +29,7 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
   // Cohesion (off with the default hamaker = 0): the pairs held within h_max and the van der
   // Waals part of each pair's force, as the spheroid kernel keeps them.
   VanDerWaals vdw;
+  View<double*> vdw_cutoff_pi;  // vdw.cutoff_factor per (shape_i, shape_j), num_shapes^2
   View<int*> cohesive;
   View<double* [3]> vdw_force;
 
@@ -37,7 +38,7 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
   // A touching pair's geometry, or false (and the pair's buffers cleared) if it is apart.
   struct Touch {
     Vec3 r, normal, point;
-    double overlap = 0;
+    double overlap = 0, distance = 0;
   };
   KOKKOS_FORCEINLINE_FUNCTION bool touch(int p, Touch& t) const {
     const int i = first(p), j = second(p);
@@ -47,10 +48,10 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
     const double radius_i = si.semi_axes.x, radius_j = sj.semi_axes.x;
     const double reach = si.bounding_radius + sj.bounding_radius;
     const double distance2 = norm2(t.r);
-    const double distance = kx::sqrt(distance2);
-    t.overlap = radius_i + radius_j - distance;
-    if (distance2 < reach * reach && t.overlap > 0 && distance > 0) {
-      t.normal = t.r / distance;
+    t.distance = kx::sqrt(distance2);
+    t.overlap = radius_i + radius_j - t.distance;
+    if (distance2 < reach * reach && t.overlap > 0 && t.distance > 0) {
+      t.normal = t.r / t.distance;
       t.point = 0.5 * (radius_i * t.normal + (t.r - radius_j * t.normal));
       return true;
     }
@@ -64,9 +65,9 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
 
   // The van der Waals force on i at gap h (-overlap in contact) along the unit normal i -> j.
   KOKKOS_INLINE_FUNCTION Vec3 attraction(int p, double gap, Vec3 normal) const {
-    const SpherePair& c = constants(p);
-    return vdw.force_magnitude(gap, 2 * c.radius, table(shape(first(p))).semi_axes,
-                               table(shape(second(p))).semi_axes, c.cutoff_pi) *
+    const int pair_of_shapes = shape(first(p)) * num_shapes + shape(second(p));
+    return vdw.force_magnitude(gap, 2 * sphere_pairs(pair_of_shapes).radius, table(shape(first(p))).semi_axes,
+                               table(shape(second(p))).semi_axes, vdw_cutoff_pi(pair_of_shapes)) *
            normal;
   }
 
@@ -103,7 +104,7 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
     Touch t;
     const bool was_touching = record.touching(p) != 0;
     if (!touch(p, t)) {
-      if (cohesion()) hold_apart(p, t.r, kx::sqrt(norm2(t.r)), t.overlap, was_touching);
+      if (cohesion()) hold_apart(p, t.r, t.distance, t.overlap, was_touching);
       return;
     }
     const int i = first(p), j = second(p);
