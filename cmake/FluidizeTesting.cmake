@@ -8,6 +8,12 @@ option(FLUIDIZE_RUN_DEVICE_TESTS "Register the CUDA test binaries with CTest (ne
 # Every GoogleTest binary, so a build can stop at them (scripts/test-kokkos4.sh, the clang stage).
 add_custom_target(fluidize_unit_tests)
 
+# One GoogleTest main for all of them: it does not depend on the backend, and compiling it
+# into each binary was 100 compiles per CI run (about 4 minutes on 2 cores, 9 s each in nvcc).
+add_library(fluidize_test_main OBJECT "${PROJECT_SOURCE_DIR}/tests/test_main.cpp")
+target_link_libraries(fluidize_test_main PUBLIC Kokkos::kokkos GTest::gtest)
+fluidize_project_target(fluidize_test_main)
+
 set(_fluidize_space_SERIAL Kokkos::Serial)
 set(_fluidize_space_OPENMP Kokkos::OpenMP)
 set(_fluidize_space_CUDA Kokkos::Cuda)
@@ -17,9 +23,9 @@ function(fluidize_add_test name)
   foreach(backend ${FLUIDIZE_TEST_BACKENDS})
     string(TOLOWER ${backend} suffix)
     set(target ${name}_${suffix})
-    add_executable(${target} ${ARG_SOURCES} "${PROJECT_SOURCE_DIR}/tests/test_main.cpp")
+    add_executable(${target} ${ARG_SOURCES})
     target_compile_definitions(${target} PRIVATE TEST_EXECSPACE=${_fluidize_space_${backend}})
-    target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest)
+    target_link_libraries(${target} PRIVATE fluidize_test_main ${ARG_LIBS} GTest::gtest)
     fluidize_project_target(${target})
     add_dependencies(fluidize_unit_tests ${target})
     set(env "FLUIDIZE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -4,7 +4,10 @@
 // kernel on every backend while the app uses Kokkos' default.
 #include <Kokkos_Core.hpp>
 
-#if defined(KOKKOS_ENABLE_SERIAL)
+// A CUDA build runs its kernels on the device only (its tests are the CUDA ones, the host
+// builds test Serial), so Serial, there only as the host space, gets no instantiations:
+// they were half of that build's compile time.
+#if defined(KOKKOS_ENABLE_SERIAL) && !defined(KOKKOS_ENABLE_CUDA)
 #define FLUIDIZE_INSTANTIATE_SERIAL(M) M(Kokkos::Serial)
 #else
 #define FLUIDIZE_INSTANTIATE_SERIAL(M)
