@@ -78,6 +78,16 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
     Kokkos::deep_copy(sphere_pairs_, host);
   }
   {
+    // The contact law's effective mass per pair of shapes (same bits as effective_mass per
+    // pair: its division was 2 % of a spheroid step).
+    const int ns = shapes_.size();
+    pair_effective_mass_ = View<double*>("pair_effective_mass", ns * ns);
+    auto host = Kokkos::create_mirror_view(pair_effective_mass_);
+    for (int a = 0; a < ns; ++a)
+      for (int b = 0; b < ns; ++b) host(a * ns + b) = effective_mass(shapes_.host(a), shapes_.host(b));
+    Kokkos::deep_copy(pair_effective_mass_, host);
+  }
+  {
     // The van der Waals shift at h_max of each pair of shapes, as the law computes it (same bits).
     const int ns = shapes_.size();
     vdw_cutoff_pi_ = View<double*>("vdw_cutoff_pi", ns * ns);
@@ -396,6 +406,7 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   kernel.vdw_force = pair_vdw_force_;
   kernel.cohesive = pair_cohesive_;
   kernel.vdw_cutoff_pi = vdw_cutoff_pi_;
+  kernel.pair_effective_mass = pair_effective_mass_;
   kernel.num_shapes = shapes_.size();
   // The sweeps are this step's, so they serve one evaluation.
   kernel.skip_apart = params_.skip_apart_pairs && sweeps_current_ && can_prove_apart();

@@ -34,6 +34,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   View<double* [3]> vdw_force;  // with cohesion: the van der Waals part of the force on the first
   View<int*> cohesive;
   View<double*> vdw_cutoff_pi;  // vdw.cutoff_factor per (shape_i, shape_j), num_shapes^2
+  View<double*> pair_effective_mass;  // effective_mass per (shape_i, shape_j), num_shapes^2
   int num_shapes = 0;
   // With skip_apart, pairs not active at the last evaluation that the list proves apart
   // (DemSolver::apart_test) are left unread.
@@ -44,6 +45,9 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   KOKKOS_INLINE_FUNCTION double range() const {
     return cohesion() ? vdw.h_max : 0.0;
   }  // how far apart a pair still interacts
+  KOKKOS_INLINE_FUNCTION double mass_of_pair(int p) const {
+    return pair_effective_mass(shape(first(p)) * num_shapes + shape(second(p)));
+  }
   KOKKOS_INLINE_FUNCTION EllipsoidFrame frame(int i) const {
     return {load_symmetric(shape_A, i), load_symmetric(shape_Q, i)};
   }
@@ -63,8 +67,12 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
     const Shape& si = table(shape(i));
     const Shape& sj = table(shape(j));
     r = box.displacement(load3(x, i), load3(x, j));
-    const double reach = si.bounding_radius + sj.bounding_radius + range();
     const bool both_spheres = is_sphere(si) && is_sphere(sj);
+    // A pair that touched at the last step nearly always still does: it skips the axis test
+    // (two square roots, 5 % of a settled spheroid bed's step), and where it has parted the GP
+    // solve proves it apart and finish() clears what the test would have (same bits).
+    if (record.touching(p) != 0 && !both_spheres) return solve;
+    const double reach = si.bounding_radius + sj.bounding_radius + range();
     const double r2 = norm2(r);
     const bool in_bounds = r2 < reach * reach;
     const double scaled_axis_gap = in_bounds && !both_spheres
@@ -131,7 +139,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
       PairLoad scalar_load;
       if (!load) {
         spring = load3(record.tangential, p);
-        scalar_load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, effective_mass(si, sj),
+        scalar_load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, mass_of_pair(p),
                                    load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
         load = &scalar_load;
         approach.note(scalar_load.approach_speed);  // lanes note their chunk's fastest at once
@@ -222,8 +230,8 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         if ((deep_lanes >> k) & 1) g[k] = solved_geometry(pairs[k], r[first_lane + k]);
         refine(pairs[k], r[first_lane + k], g[k]);
         if (!g[k].touching) continue;
-        const double mass = effective_mass(table(shape(first(pairs[k]))), table(shape(second(pairs[k]))));
-        contact_lanes::set_contact_lane(c, k, *this, pairs[k], r[first_lane + k], g[k].overlap, g[k].radius, mass,
+        contact_lanes::set_contact_lane(c, k, *this, pairs[k], r[first_lane + k], g[k].overlap, g[k].radius,
+                                        mass_of_pair(pairs[k]),
                                         g[k].normal, g[k].point);
         touching = k;
       }
