@@ -188,7 +188,9 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   // Pairs [chunk * chunk_size, ...) on the host: screened one by one, then the GP solves of those
   // that need one in groups of lanes::width, with the contact law of each group's touching pairs
   // in lanes too, and the bookkeeping (and cohesion) pair by pair.
-  static constexpr int chunk_size = 64;
+  // 256 rather than 64: fewer part-filled lane groups and scheduler claims (+3.5 % on a settled
+  // spheroid bed; 512 gained nothing more).
+  static constexpr int chunk_size = 256;
   struct Chunked {};
   void operator()(Chunked, const int chunk, long long& flags) const {
     const int begin = chunk * chunk_size;
