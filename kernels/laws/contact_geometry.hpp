@@ -11,6 +11,8 @@
 // a lane of pairs in lock-step (core/simd.hpp; kernels/laws/contact_geometry_lanes.hpp packs the
 // lanes): a lane whose root has converged, or whose pair is proven apart, is masked out and keeps
 // its values, so each lane computes the one-pair bits.
+#include <type_traits>
+
 #include "core/simd.hpp"
 #include "kernels/laws/curvature.hpp"
 #include "kernels/laws/ellipsoid.hpp"
@@ -318,6 +320,13 @@ KOKKOS_FORCEINLINE_FUNCTION GpSolveOf<V> solve_gp(const V& r, const S& Ai, const
   SolveStateOf<V> st;
   const M all = simd::mask_not(M{});
   CurvePointOf<V> p = evaluate_curve(Ai, Aj, r, Aj_r, s0);
+  // In lanes the point at warm_j, which does not depend on the s_i solve, is evaluated next to
+  // s0's, so that the two chains of divisions overlap (+2 % on a settled bed); it is used below
+  // only where the s_j solve starts there. One pair (a GPU thread) evaluates it there, where it
+  // is needed: kept live across the s_i solve it would cost registers.
+  constexpr bool in_lanes = !std::is_same_v<V, Vec3>;
+  CurvePointOf<V> q;
+  if (in_lanes && simd::any((warm_j > 0) & (warm_j < 1))) q = evaluate_curve(Ai, Aj, r, Aj_r, warm_j);
   simd::count_where(st.iterations, all);
   brackets.narrow(p, all);
   solve_root<Root::i>(p, brackets, Ai, Aj, r, Aj_r, simd::mask_not(out.deep) & simd::mask_not(proves_separation(p)),
@@ -332,7 +341,7 @@ KOKKOS_FORCEINLINE_FUNCTION GpSolveOf<V> solve_gp(const V& r, const S& Ai, const
     brackets.lo_j = simd::select(out.solved_j, simd::max_with(brackets.lo_j, p.s), brackets.lo_j);
     const M warm_start_j = out.solved_j & (warm_j > brackets.lo_j) & (warm_j < brackets.hi_j);
     if (simd::any(warm_start_j)) {
-      const CurvePointOf<V> q = evaluate_curve(Ai, Aj, r, Aj_r, warm_j);
+      if (!in_lanes) q = evaluate_curve(Ai, Aj, r, Aj_r, warm_j);
       p = select(warm_start_j, q, p);
       simd::count_where(st.iterations, warm_start_j);
       brackets.narrow(q, warm_start_j);
