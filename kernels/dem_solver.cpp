@@ -280,7 +280,7 @@ void DemSolver<ExecSpace>::rebuild_pairs(View<const double* [3]> from_positions,
   pair_vdw_normal_ = View<double* [3]>("pair_vdw_normal", np);
   pair_vdw_force_ = View<double* [3]>("pair_vdw_force", cohesion_range() > 0 ? np : 0);
   pair_cohesive_ = View<int*>("pair_cohesive", np);
-  pair_overlap_ratio_ = View<double*>("pair_overlap_ratio", np);
+  pair_overlap_ = View<double*>("pair_overlap", np);
   pair_touching_ = View<int*>("pair_touching", np);
 
   auto first = list_.first;
@@ -336,7 +336,7 @@ PairKernelInputs<typename ExecSpace::memory_space> DemSolver<ExecSpace>::pair_ke
   in.shape = particles_.shape;
   in.table = shapes_.device;
   in.record = {pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
-               pair_warm_start_, pair_overlap_ratio_, pair_touching_};
+               pair_warm_start_, pair_overlap_, pair_touching_};
   in.approach = {max_approach_speed_};
   return in;
 }
@@ -656,13 +656,15 @@ DemDiagnostics DemSolver<ExecSpace>::diagnostics() {
       });
   auto touching = pair_touching_;
   auto cohesive = pair_cohesive_;
-  auto overlap_ratio = pair_overlap_ratio_;
+  auto overlap = pair_overlap_;
+  auto first = list_.first;
+  auto second = list_.second;
   const PairTally pairs = deterministic_reduce<ExecSpace, PairTally>(
       "dem::pair_diagnostics", list_.num_pairs(), KOKKOS_LAMBDA(const int p) {
         PairTally t;
         t.contacts = touching(p);
         t.cohesive = cohesive(p);
-        t.max_overlap = overlap_ratio(p);
+        t.max_overlap = overlap_ratio(overlap(p), table(shape(first(p))), table(shape(second(p))));
         return t;
       });
   DemDiagnostics d;

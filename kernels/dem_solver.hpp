@@ -199,7 +199,7 @@ class DemSolver {
   View<double* [3]> pair_vdw_normal_; // last common normal of an active van der Waals pair, else 0
   View<double* [3]> pair_vdw_force_;  // with cohesion: the van der Waals part of pair_force_
   View<int*> pair_cohesive_;          // van der Waals active without mechanical contact
-  View<double*> pair_overlap_ratio_;
+  View<double*> pair_overlap_;  // delta_n of touching pairs [m]; divided by d_p only for diagnostics
   View<int*> pair_touching_;
 
   View<double* [wall_count][3]> wall_history_;

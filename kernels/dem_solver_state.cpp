@@ -61,9 +61,13 @@ WorstOverlap DemSolver<ExecSpace>::worst_overlap() const {
   const auto id = to_host_vector(particles_.id);
   const auto first = to_host_vector(list_.first);
   const auto second = to_host_vector(list_.second);
-  const auto ratio = to_host_vector(pair_overlap_ratio_);
-  for (std::size_t p = 0; p < ratio.size(); ++p)
-    if (ratio[p] > w.ratio) w = {ratio[p], id[first[p]], id[second[p]]};
+  const auto shape = to_host_vector(particles_.shape);
+  const auto overlap = to_host_vector(pair_overlap_);
+  for (std::size_t p = 0; p < overlap.size(); ++p) {
+    const double ratio =
+        overlap_ratio(overlap[p], shapes_.host(shape[first[p]]), shapes_.host(shape[second[p]]));
+    if (ratio > w.ratio) w = {ratio, id[first[p]], id[second[p]]};
+  }
   const auto wall_ratio = to_host_vector(wall_overlap_ratio_);
   for (std::size_t i = 0; i < wall_ratio.size(); ++i)
     if (wall_ratio[i] > w.ratio) w = {wall_ratio[i], id[i], -1};

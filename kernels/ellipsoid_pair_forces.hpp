@@ -125,7 +125,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
     const Shape& sj = table(shape(j));
     record.touching(p) = 0;
     cohesive(p) = 0;
-    record.overlap_ratio(p) = 0;
+    record.overlap(p) = 0;
     Vec3 f_i{}, t_i{}, t_j{};
     const long long flags =
         solved ? (g.hit_iteration_cap ? 1LL : 0LL) + (g.deep_overlap ? (1LL << 32) : 0LL) : 0LL;
@@ -135,7 +135,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
       record.warm(p, 0) = g.s_i;
       record.warm(p, 1) = g.s_j;
       record.touching(p) = 1;
-      record.overlap_ratio(p) = g.overlap / min_with(si.equivalent_diameter, sj.equivalent_diameter);
+      record.overlap(p) = g.overlap;
       PairLoad scalar_load;
       if (!load) {
         spring = load3(record.tangential, p);

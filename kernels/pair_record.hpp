@@ -46,7 +46,7 @@ template <class MemorySpace>
 struct PairRecord {
   Kokkos::View<double*[3], MemorySpace> force, torque_i, torque_j, tangential;
   Kokkos::View<double* [2], MemorySpace> warm;
-  Kokkos::View<double*, MemorySpace> overlap_ratio;
+  Kokkos::View<double*, MemorySpace> overlap;  // delta_n [m] of a touching pair, else 0
   Kokkos::View<int*, MemorySpace> touching;
 
   // A pair not in contact: no force or torque, no tangential history, a cold GP start. A pair
@@ -59,7 +59,7 @@ struct PairRecord {
     store3(tangential, p, Vec3{});
     warm(p, 0) = warm(p, 1) = -1;
     touching(p) = 0;
-    overlap_ratio(p) = 0;
+    overlap(p) = 0;
     store_load(p, PairLoad{});
   }
 
@@ -115,6 +115,11 @@ struct PairState {
   Kokkos::View<const double* [3], MemorySpace> force;      // on the first particle, all parts
   Kokkos::View<const double* [3], MemorySpace> vdw_force;  // its van der Waals part; empty without cohesion
 };
+
+// A pair's overlap as the guards and diagnostics read it: per smaller volume-equivalent diameter.
+KOKKOS_INLINE_FUNCTION double overlap_ratio(double overlap, const Shape& si, const Shape& sj) {
+  return overlap / min_with(si.equivalent_diameter, sj.equivalent_diameter);
+}
 
 KOKKOS_INLINE_FUNCTION double effective_mass(const Shape& si, const Shape& sj) {
   return si.mass * sj.mass / (si.mass + sj.mass);

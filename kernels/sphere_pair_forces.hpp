@@ -96,8 +96,7 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
     // The GP roots of a sphere contact are never solved for: the history keeps them at 0.
     record.warm(p, 0) = record.warm(p, 1) = 0;
     record.touching(p) = 1;
-    record.overlap_ratio(p) = overlap / min_with(table(shape(first(p))).equivalent_diameter,
-                                                 table(shape(second(p))).equivalent_diameter);
+    record.overlap(p) = overlap;
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int p) const {
