@@ -96,9 +96,15 @@ int run_forces(const ForcesOptions& o) {
     return exit_usage;
   }
 
-  // Sized as the case: restart_from refuses a checkpoint with another number of particles.
+  // Sized as the case: restart_from refuses a checkpoint with another number of particles, or
+  // with contacts its rebuilt pair list does not hold; bad input, as for `run --restart`.
   DemSolver<Space> solver(pc.params, pc.shapes, ParticleState<Space::memory_space>(pc.total_particles));
-  solver.restart_from(state);
+  try {
+    solver.restart_from(state);
+  } catch (const std::exception& e) {
+    std::cerr << "fluidize forces: " << o.checkpoint_path << ": " << e.what() << "\n";
+    return exit_usage;
+  }
   solver.initialize();  // the forces and torques of this state, its contact histories included
   const DemHostState evaluated = solver.export_state();
   Checkpoint out = to_checkpoint(evaluated);

@@ -186,7 +186,8 @@ function(add_cli_script_test name script)
   add_test(NAME ${name} COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}" $<TARGET_FILE:fluidize> ${ARGN}
                                      ${CMAKE_CURRENT_BINARY_DIR}/${name})
 endfunction()
-add_cli_script_test(cli_forces_compare forces_compare.sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-cohesive-packing.yaml
+add_cli_script_test(cli_forces_compare forces_compare.sh $<TARGET_FILE:damage_checkpoint>
+                    ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-cohesive-packing.yaml
                     ${_tiny})
 add_cli_script_test(cli_run_one_run_per_directory one_run_per_directory.sh ${_tiny}
                     ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-cohesive-packing.yaml)
