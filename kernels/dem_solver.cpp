@@ -65,37 +65,20 @@ DemSolver<ExecSpace>::DemSolver(const DemParameters& params, const std::vector<S
   shape_A_ = View<double* [6]>("shape_A", n);
   shape_Q_ = View<double* [6]>("shape_Q", n);
   angular_velocity_ = View<double* [3]>("angular_velocity", n);
-  if (closed_form_spheres_) {
-    // R* and m_ij of each pair of sphere shapes, as the contact would compute them (same bits).
+  {
+    // Per pair of shapes what the pair kernels would otherwise divide out per pair and step (the
+    // effective mass alone was 2 % of a spheroid step).
     const int ns = shapes_.size();
-    sphere_pairs_ = View<SpherePair*>("sphere_pairs", ns * ns);
-    auto host = Kokkos::create_mirror_view(sphere_pairs_);
+    shape_pairs_ = View<ShapePair*>("shape_pairs", ns * ns);
+    auto host = Kokkos::create_mirror_view(shape_pairs_);
     for (int a = 0; a < ns; ++a)
       for (int b = 0; b < ns; ++b) {
-        const double ra = shapes_.host(a).semi_axes.x, rb = shapes_.host(b).semi_axes.x;
-        host(a * ns + b) = {ra * rb / (ra + rb), effective_mass(shapes_.host(a), shapes_.host(b))};
+        const Shape &sa = shapes_.host(a), &sb = shapes_.host(b);
+        const double ra = sa.semi_axes.x, rb = sb.semi_axes.x;
+        host(a * ns + b) = {ra * rb / (ra + rb), effective_mass(sa, sb),
+                            params_.vdw.cutoff_factor(sa.semi_axes, sb.semi_axes)};
       }
-    Kokkos::deep_copy(sphere_pairs_, host);
-  }
-  {
-    // The contact law's effective mass per pair of shapes (same bits as effective_mass per
-    // pair: its division was 2 % of a spheroid step).
-    const int ns = shapes_.size();
-    pair_effective_mass_ = View<double*>("pair_effective_mass", ns * ns);
-    auto host = Kokkos::create_mirror_view(pair_effective_mass_);
-    for (int a = 0; a < ns; ++a)
-      for (int b = 0; b < ns; ++b) host(a * ns + b) = effective_mass(shapes_.host(a), shapes_.host(b));
-    Kokkos::deep_copy(pair_effective_mass_, host);
-  }
-  {
-    // The van der Waals shift at h_max of each pair of shapes, as the law computes it (same bits).
-    const int ns = shapes_.size();
-    vdw_cutoff_pi_ = View<double*>("vdw_cutoff_pi", ns * ns);
-    auto host = Kokkos::create_mirror_view(vdw_cutoff_pi_);
-    for (int a = 0; a < ns; ++a)
-      for (int b = 0; b < ns; ++b)
-        host(a * ns + b) = params_.vdw.cutoff_factor(shapes_.host(a).semi_axes, shapes_.host(b).semi_axes);
-    Kokkos::deep_copy(vdw_cutoff_pi_, host);
+    Kokkos::deep_copy(shape_pairs_, host);
   }
   update_bounding_radii();
   for (const Shape& s : shapes) max_bounding_radius_ = std::max(max_bounding_radius_, s.bounding_radius);
@@ -335,6 +318,8 @@ PairKernelInputs<typename ExecSpace::memory_space> DemSolver<ExecSpace>::pair_ke
   in.omega = angular_velocity_;
   in.shape = particles_.shape;
   in.table = shapes_.device;
+  in.shape_pairs = shape_pairs_;
+  in.num_shapes = shapes_.size();
   in.record = {pair_force_,      pair_torque_i_,      pair_torque_j_, pair_tangential_,
                pair_warm_start_, pair_overlap_, pair_touching_};
   in.approach = {max_approach_speed_};
@@ -344,10 +329,7 @@ PairKernelInputs<typename ExecSpace::memory_space> DemSolver<ExecSpace>::pair_ke
 template <class ExecSpace>
 void DemSolver<ExecSpace>::compute_sphere_pair_forces() {
   SpherePairForces<memory_space> kernel(pair_kernel_inputs());
-  kernel.sphere_pairs = sphere_pairs_;
-  kernel.num_shapes = shapes_.size();
   kernel.vdw = params_.vdw;
-  kernel.vdw_cutoff_pi = vdw_cutoff_pi_;
   kernel.cohesive = pair_cohesive_;
   kernel.vdw_force = pair_vdw_force_;
 #if FLUIDIZE_HOST_LANES
@@ -405,9 +387,6 @@ void DemSolver<ExecSpace>::compute_ellipsoid_pair_forces() {
   kernel.vdw_normal = pair_vdw_normal_;
   kernel.vdw_force = pair_vdw_force_;
   kernel.cohesive = pair_cohesive_;
-  kernel.vdw_cutoff_pi = vdw_cutoff_pi_;
-  kernel.pair_effective_mass = pair_effective_mass_;
-  kernel.num_shapes = shapes_.size();
   // The sweeps are this step's, so they serve one evaluation.
   kernel.skip_apart = params_.skip_apart_pairs && sweeps_current_ && can_prove_apart();
   kernel.apart_test = apart_test();

@@ -177,9 +177,7 @@ class DemSolver {
   HertzMindlin law_;
   // Every shape a sphere and no cohesion: the closed-form pair kernel, and no stored frames.
   bool closed_form_spheres_ = false;
-  View<double*> vdw_cutoff_pi_;  // VanDerWaals::cutoff_factor per (shape_i, shape_j)
-  View<SpherePair*> sphere_pairs_;  // closed-form spheres: per (shape_i, shape_j)
-  View<double*> pair_effective_mass_;  // effective_mass per (shape_i, shape_j)
+  View<ShapePair*> shape_pairs_;  // per (shape_i, shape_j)
   NeighborList<ExecSpace> list_;
   View<double*> bounding_radius_;
   View<double*> sweep_radius_;  // largest semi-axis, 0 for spheres: how far a turn moves the surface

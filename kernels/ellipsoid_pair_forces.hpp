@@ -23,7 +23,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   template <class T>
   using View = Kokkos::View<T, MemorySpace>;
   using Inputs::box, Inputs::dt, Inputs::law, Inputs::num_pairs, Inputs::first, Inputs::second, Inputs::x,
-      Inputs::v, Inputs::omega, Inputs::shape, Inputs::table, Inputs::record, Inputs::approach;
+      Inputs::v, Inputs::omega, Inputs::shape, Inputs::table, Inputs::record, Inputs::approach, Inputs::shape_pair;
 
   explicit EllipsoidPairForces(const Inputs& inputs) : Inputs(inputs) {}
 
@@ -33,9 +33,6 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   View<double* [3]> vdw_normal;
   View<double* [3]> vdw_force;  // with cohesion: the van der Waals part of the force on the first
   View<int*> cohesive;
-  View<double*> vdw_cutoff_pi;  // vdw.cutoff_factor per (shape_i, shape_j), num_shapes^2
-  View<double*> pair_effective_mass;  // effective_mass per (shape_i, shape_j), num_shapes^2
-  int num_shapes = 0;
   // With skip_apart, pairs not active at the last evaluation that the list proves apart
   // (DemSolver::apart_test) are left unread.
   bool skip_apart = false;
@@ -45,9 +42,6 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   KOKKOS_INLINE_FUNCTION double range() const {
     return cohesion() ? vdw.h_max : 0.0;
   }  // how far apart a pair still interacts
-  KOKKOS_INLINE_FUNCTION double mass_of_pair(int p) const {
-    return pair_effective_mass(shape(first(p)) * num_shapes + shape(second(p)));
-  }
   KOKKOS_INLINE_FUNCTION EllipsoidFrame frame(int i) const {
     return {load_symmetric(shape_A, i), load_symmetric(shape_Q, i)};
   }
@@ -60,7 +54,8 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
   // multiplied by |r|, (r^2 - sqrt(r^T Q_i r) - sqrt(r^T Q_j r)), so the test runs for every
   // candidate without a division. A pair out of reach leaves its buffers cleared here.
   KOKKOS_FORCEINLINE_FUNCTION Screen screen(int p, Vec3& r) const {
-    const bool was_active = record.touching(p) != 0 || cohesive(p) != 0;
+    const bool was_touching = record.touching(p) != 0;
+    const bool was_active = was_touching || cohesive(p) != 0;
     // Its buffers are already cleared, and nothing of the two particles needs loading.
     if (skip_apart && !was_active && apart_test.proves_apart(p, first(p), second(p))) return apart;
     const int i = first(p), j = second(p);
@@ -71,7 +66,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
     // A pair that touched at the last step nearly always still does: it skips the axis test
     // (two square roots, 5 % of a settled spheroid bed's step), and where it has parted the GP
     // solve proves it apart and finish() clears what the test would have (same bits).
-    if (record.touching(p) != 0 && !both_spheres) return solve;
+    if (was_touching && !both_spheres) return solve;
     const double reach = si.bounding_radius + sj.bounding_radius + range();
     const double r2 = norm2(r);
     const bool in_bounds = r2 < reach * reach;
@@ -139,7 +134,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
       PairLoad scalar_load;
       if (!load) {
         spring = load3(record.tangential, p);
-        scalar_load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, mass_of_pair(p),
+        scalar_load = contact_load(law, g.overlap, g.radius, g.normal, g.point, r, shape_pair(p).mass,
                                    load3(v, i), load3(v, j), load3(omega, i), load3(omega, j), spring, dt);
         load = &scalar_load;
         approach.note(scalar_load.approach_speed);  // lanes note their chunk's fastest at once
@@ -156,7 +151,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
     if (cohesion() && in_range) {
       const VdwPairResult w =
           van_der_waals_pair(vdw, r, frame(i), si.semi_axes, frame(j), sj.semi_axes, g, load3(vdw_normal, p),
-                             vdw_cutoff_pi(shape(i) * num_shapes + shape(j)));
+                             shape_pair(p).cutoff_pi);
       if (w.active) {
         f_i += w.force_i;
         t_i += w.torque_i;
@@ -233,7 +228,7 @@ struct EllipsoidPairForces : PairKernelInputs<MemorySpace> {
         refine(pairs[k], r[first_lane + k], g[k]);
         if (!g[k].touching) continue;
         contact_lanes::set_contact_lane(c, k, *this, pairs[k], r[first_lane + k], g[k].overlap, g[k].radius,
-                                        mass_of_pair(pairs[k]),
+                                        shape_pair(pairs[k]).mass,
                                         g[k].normal, g[k].point);
         touching = k;
       }

@@ -9,11 +9,13 @@
 
 namespace fluidize {
 
-// Constants of a contact between two sphere shapes: the Hertz radius R* = R_i R_j / (R_i + R_j)
-// and the effective mass m_ij.
-struct SpherePair {
-  double radius = 0;
+// Constants of a contact between two shapes, computed once per pair of shapes as the laws would
+// per pair (same bits): the effective mass m_ij, VanDerWaals::cutoff_factor of the two, and the
+// Hertz radius R* = R_i R_j / (R_i + R_j) of the first semi-axes (read for two spheres only).
+struct ShapePair {
+  double sphere_radius = 0;
   double mass = 0;
+  double cutoff_pi = 0;
 };
 
 // What a touching pair's contact law puts on its two particles (one pair, or a lane of pairs).
@@ -99,8 +101,14 @@ struct PairKernelInputs {
   View<double*[3]> x, v, omega;
   View<int*> shape;
   View<Shape*> table;
+  View<ShapePair*> shape_pairs;  // per (shape_i, shape_j), num_shapes^2
+  int num_shapes = 0;
   PairRecord<MemorySpace> record;
   ApproachMonitor<MemorySpace> approach;  // fed with each touching pair's PairLoad::approach_speed
+
+  KOKKOS_FORCEINLINE_FUNCTION const ShapePair& shape_pair(int p) const {
+    return shape_pairs(shape(first(p)) * num_shapes + shape(second(p)));
+  }
 };
 
 // The pair list and what the last force evaluation left per pair, read-only (analysis, output).

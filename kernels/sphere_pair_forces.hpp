@@ -20,16 +20,13 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
   template <class T>
   using View = Kokkos::View<T, MemorySpace>;
   using Inputs::box, Inputs::dt, Inputs::law, Inputs::num_pairs, Inputs::first, Inputs::second, Inputs::x,
-      Inputs::v, Inputs::omega, Inputs::shape, Inputs::table, Inputs::record, Inputs::approach;
+      Inputs::v, Inputs::omega, Inputs::shape, Inputs::table, Inputs::record, Inputs::approach, Inputs::shape_pair;
 
   explicit SpherePairForces(const Inputs& inputs) : Inputs(inputs) {}
 
-  View<SpherePair*> sphere_pairs;  // per (shape_i, shape_j)
-  int num_shapes = 0;
   // Cohesion (off with the default hamaker = 0): the pairs held within h_max and the van der
   // Waals part of each pair's force, as the spheroid kernel keeps them.
   VanDerWaals vdw;
-  View<double*> vdw_cutoff_pi;  // vdw.cutoff_factor per (shape_i, shape_j), num_shapes^2
   View<int*> cohesive;
   View<double* [3]> vdw_force;
 
@@ -59,15 +56,11 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
     return false;
   }
 
-  KOKKOS_FORCEINLINE_FUNCTION const SpherePair& constants(int p) const {
-    return sphere_pairs(shape(first(p)) * num_shapes + shape(second(p)));
-  }
-
   // The van der Waals force on i at gap h (-overlap in contact) along the unit normal i -> j.
   KOKKOS_INLINE_FUNCTION Vec3 attraction(int p, double gap, Vec3 normal) const {
-    const int pair_of_shapes = shape(first(p)) * num_shapes + shape(second(p));
-    return vdw.force_magnitude(gap, 2 * sphere_pairs(pair_of_shapes).radius, table(shape(first(p))).semi_axes,
-                               table(shape(second(p))).semi_axes, vdw_cutoff_pi(pair_of_shapes)) *
+    const ShapePair& c = shape_pair(p);
+    return vdw.force_magnitude(gap, 2 * c.sphere_radius, table(shape(first(p))).semi_axes,
+                               table(shape(second(p))).semi_axes, c.cutoff_pi) *
            normal;
   }
 
@@ -107,10 +100,10 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
       return;
     }
     const int i = first(p), j = second(p);
-    const SpherePair& pair = constants(p);
+    const ShapePair& pair = shape_pair(p);
     Vec3 spring = load3(record.tangential, p);
     PairLoad load =
-        contact_load(law, t.overlap, pair.radius, t.normal, t.point, t.r, pair.mass, load3(v, i), load3(v, j),
+        contact_load(law, t.overlap, pair.sphere_radius, t.normal, t.point, t.r, pair.mass, load3(v, i), load3(v, j),
                      load3(omega, i), load3(omega, j), spring, dt);
     if (cohesion()) add_attraction(p, t.overlap, t.normal, load);
     store3(record.tangential, p, spring);
@@ -175,8 +168,8 @@ struct SpherePairForces : PairKernelInputs<MemorySpace> {
       const Vec3 r{rx[n], ry[n], rz[n]};
       const Vec3 normal = r / distance[n];
       const Vec3 point = 0.5 * (si.semi_axes.x * normal + (r - sj.semi_axes.x * normal));
-      const SpherePair& pair = constants(p);
-      contact_lanes::set_contact_lane(in[c / lanes::width], c % lanes::width, *this, p, r, overlap[n], pair.radius,
+      const ShapePair& pair = shape_pair(p);
+      contact_lanes::set_contact_lane(in[c / lanes::width], c % lanes::width, *this, p, r, overlap[n], pair.sphere_radius,
                                       pair.mass, normal, point);
     }
     // The last group's unused lanes repeat a contact of this chunk; their results are dropped.
